@@ -1,48 +1,114 @@
 //! Renders are reproducible: the same scene, seed and settings give the same
-//! bytes whatever the number of threads, because every pixel seeds its own
-//! generator from its position (common::sampling::PixelRng).
+//! bytes whatever the number of threads, for every chapter, every sampler
+//! and every chapter's strategies, because every pixel seeds its own
+//! numbers from its position (common::sampling::PixelSampler).
 
 use common::image_io::{ImageFormat, encode_linear_image};
 use common::render::{Progress, Render, RenderSettings};
+use common::sampling::{SamplerKind, ShadowJitter, ShadowPattern};
 use common::scene::Scene;
+use soft_shadows::{Estimator, LightSampling, SoftShadows};
 use std::path::Path;
 
-fn render_on_threads(threads: usize, scene: &Scene, settings: &RenderSettings) -> Render {
+fn scene(name: &str) -> Scene {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../scenes")
+        .join(name);
+    Scene::load(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn on_threads(threads: usize, render: impl Fn() -> Render + Send) -> Render {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .expect("thread pool");
-    pool.install(|| whitted::render(scene, settings, Progress::Quiet))
+    pool.install(render)
+}
+
+fn exr_bytes(render: &Render) -> Vec<u8> {
+    let film = &render.film;
+    encode_linear_image(film.width, film.height, &film.pixels, ImageFormat::Exr).expect("encoding")
+}
+
+/// Every strategy chapter 2's flags can ask for.
+fn soft_shadow_tracers() -> Vec<SoftShadows> {
+    let mut tracers = Vec::new();
+    for light_sampling in LightSampling::ALL {
+        for estimator in [
+            Estimator::CameraSample,
+            Estimator::ShadowRays(ShadowPattern::new(ShadowJitter::RandomJitter, 2, 9)),
+            Estimator::ShadowRays(ShadowPattern::new(ShadowJitter::ConstantJitter, 2, 9)),
+        ] {
+            tracers.push(SoftShadows {
+                light_sampling,
+                estimator,
+            });
+        }
+    }
+    tracers
 }
 
 #[test]
-fn one_and_two_threads_give_identical_bytes() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenes/whitted.toml");
-    let scene = Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
+fn one_and_two_threads_give_identical_bytes_for_every_chapter_and_strategy() {
+    for sampler in SamplerKind::ALL {
+        for (name, scene) in [
+            ("whitted", scene("whitted.toml")),
+            ("soft", scene("soft-shadows.toml")),
+        ] {
+            let settings = RenderSettings {
+                width: 48,
+                height: 36,
+                spp: 4,
+                sampler,
+                seed: 1234,
+                ..scene.settings
+            };
+            let mut renders: Vec<(String, Box<dyn Fn() -> Render + Send + Sync + '_>)> = Vec::new();
+            if scene.required_chapter() <= 1 {
+                renders.push((
+                    "whitted".into(),
+                    Box::new(|| whitted::render(&scene, &settings, Progress::Quiet)),
+                ));
+            }
+            for tracer in soft_shadow_tracers() {
+                let label = format!("soft-shadows {tracer:?}");
+                let (scene, settings) = (&scene, &settings);
+                renders.push((
+                    label,
+                    Box::new(move || {
+                        whitted::render_with(&tracer, scene, settings, Progress::Quiet)
+                    }),
+                ));
+            }
+            for (label, render) in &renders {
+                let one = on_threads(1, render);
+                let two = on_threads(2, render);
+                assert!(
+                    exr_bytes(&one) == exr_bytes(&two) && one.rays == two.rays,
+                    "{name} with {label}, {sampler}: 1 and 2 threads differ"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_different_seed_changes_the_image() {
+    // Otherwise the test above would prove nothing.
+    let scene = scene("soft-shadows.toml");
     let settings = RenderSettings {
-        width: 96,
-        height: 72,
+        width: 48,
+        height: 36,
         spp: 4,
         seed: 1234,
         ..scene.settings
     };
-    let one = render_on_threads(1, &scene, &settings);
-    let two = render_on_threads(2, &scene, &settings);
-    let bytes = |render: &Render, format| {
-        let film = &render.film;
-        encode_linear_image(film.width, film.height, &film.pixels, format).expect("encoding")
+    let render = |seed| {
+        soft_shadows::render(
+            &scene,
+            &RenderSettings { seed, ..settings },
+            Progress::Quiet,
+        )
     };
-    assert_eq!(bytes(&one, ImageFormat::Exr), bytes(&two, ImageFormat::Exr));
-    assert_eq!(bytes(&one, ImageFormat::Png), bytes(&two, ImageFormat::Png));
-    assert_eq!(one.rays, two.rays);
-    // A different seed must change the image, or the test above proves nothing.
-    let reseeded = render_on_threads(
-        2,
-        &scene,
-        &RenderSettings {
-            seed: 4321,
-            ..settings
-        },
-    );
-    assert_ne!(reseeded.film.pixels, two.film.pixels);
+    assert_ne!(render(1234).film.pixels, render(4321).film.pixels);
 }

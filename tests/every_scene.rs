@@ -1,10 +1,12 @@
 //! Every scene in `scenes/` loads and renders with every chapter without a
-//! single NaN, infinite or negative pixel. A chapter is skipped, not
-//! failed, for a scene that needs a later chapter (its binary refuses
-//! those, see `common::cli::check_chapter`).
+//! single NaN, infinite or negative pixel, and every chapter renders an
+//! earlier chapter's scene exactly as that chapter does: the same bytes and
+//! the same rays. A chapter is skipped, not failed, for a scene that needs
+//! a later chapter (its binary refuses those, see
+//! `common::cli::check_chapter`).
 
 use common::cli::RenderFn;
-use common::render::{Progress, RenderSettings};
+use common::render::{Progress, Render, RenderSettings};
 use common::scene::Scene;
 use std::path::{Path, PathBuf};
 
@@ -41,9 +43,8 @@ fn every_scene_renders_finite_non_negative_pixels_with_every_chapter() {
             spp: 4,
             ..scene.settings
         };
-        let chapters: [(u32, RenderFn); 2] = [(1, whitted::render), (2, soft_shadows::render)];
         let mut rendered = 0;
-        for (chapter, render) in chapters {
+        for (chapter, render) in CHAPTERS {
             if scene.required_chapter() > chapter {
                 continue;
             }
@@ -59,5 +60,34 @@ fn every_scene_renders_finite_non_negative_pixels_with_every_chapter() {
             }
         }
         assert!(rendered > 0, "{}: no chapter renders it", path.display());
+    }
+}
+
+/// Each chapter's default render, by chapter number.
+const CHAPTERS: [(u32, RenderFn); 2] = [(1, whitted::render), (2, soft_shadows::render)];
+
+#[test]
+fn every_chapter_renders_an_earlier_chapters_scene_as_that_chapter_does() {
+    for path in scene_files() {
+        let scene = Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let settings = RenderSettings {
+            width: 40,
+            height: 30,
+            spp: 4,
+            ..scene.settings
+        };
+        let renders: Vec<(u32, Render)> = CHAPTERS
+            .iter()
+            .filter(|(chapter, _)| *chapter >= scene.required_chapter())
+            .map(|(chapter, render)| (*chapter, render(&scene, &settings, Progress::Quiet)))
+            .collect();
+        let (first, reference) = &renders[0];
+        for (chapter, render) in &renders[1..] {
+            assert!(
+                render.film == reference.film && render.rays == reference.rays,
+                "{}: chapter {chapter} renders it differently from chapter {first}",
+                path.display()
+            );
+        }
     }
 }

@@ -10,7 +10,7 @@ use common::sampling::warps::{
     SphericalRectangle, square_to_constrained_region, square_to_cosine_hemisphere,
     square_to_phong_lobe, square_to_uniform_disk_concentric, square_to_uniform_hemisphere,
 };
-use common::sampling::{Dimensions, PixelRng, PixelSampler, SamplerKind};
+use common::sampling::{Dimension, PixelRng, PixelSampler, SamplerKind};
 use common::shapes::{Plane, Rectangle, Shape, Sphere, Triangle};
 use divan::{Bencher, black_box};
 
@@ -145,10 +145,11 @@ fn warp_spherical_rectangle(bencher: Bencher) {
     warp_all(bencher, |u| spherical.sample(u));
 }
 
-/// One pixel's 16 samples with every dimension, by sampler.
+/// One pixel's 16 samples, each with the film and four more dimensions
+/// (lens, time, a light and a gloss sample), by sampler.
 #[divan::bench(args = SamplerKind::ALL)]
-fn sampler_pixel_16_spp_all_dimensions(bencher: Bencher, kind: SamplerKind) {
-    let mut sampler = PixelSampler::new(kind, Dimensions::ALL, 16, 1);
+fn sampler_pixel_16_spp_five_dimensions(bencher: Bencher, kind: SamplerKind) {
+    let mut sampler = PixelSampler::new(kind, 16, 1);
     let mut x = 0;
     bencher
         .counter(divan::counter::ItemsCount::new(16u32))
@@ -156,7 +157,11 @@ fn sampler_pixel_16_spp_all_dimensions(bencher: Bencher, kind: SamplerKind) {
             x += 1;
             sampler.start_pixel(x, 0);
             for index in 0..16 {
-                black_box(sampler.sample(index));
+                black_box(sampler.start_sample(index));
+                black_box(sampler.next_2d(Dimension::Lens));
+                black_box(sampler.next_1d(Dimension::Time));
+                black_box(sampler.next_2d(Dimension::Light));
+                black_box(sampler.next_2d(Dimension::Gloss));
             }
         });
 }

@@ -56,14 +56,23 @@ impl Camera {
     }
     // ANCHOR_END: camera_look_at
 
-    // ANCHOR: generate_ray
-    /// The ray through the film position `film` (in pixels, see the module
-    /// documentation).
-    pub fn generate_ray(&self, film: Vec2) -> Ray {
+    // ANCHOR: film_to_image_plane
+    /// Where the film position `film` (in pixels, see the module
+    /// documentation) lies on the image plane, one unit in front of the eye,
+    /// as a vector from the eye (so no precision is lost to the eye's own
+    /// coordinates far from the origin).
+    pub fn film_to_image_plane(&self, film: Vec2) -> Vec3A {
         let ndc_x = 2.0 * film.x / self.width as f32 - 1.0;
         let ndc_y = 1.0 - 2.0 * film.y / self.height as f32;
-        let direction = (self.forward + ndc_x * self.half_right + ndc_y * self.half_up).normalize();
-        Ray::new(self.eye, direction)
+        self.forward + ndc_x * self.half_right + ndc_y * self.half_up
+    }
+    // ANCHOR_END: film_to_image_plane
+
+    // ANCHOR: generate_ray
+    /// The pinhole ray through the film position `film`: from the eye,
+    /// through its point on the image plane.
+    pub fn generate_ray(&self, film: Vec2) -> Ray {
+        Ray::new(self.eye, self.film_to_image_plane(film).normalize())
     }
     // ANCHOR_END: generate_ray
 }
@@ -95,5 +104,23 @@ mod tests {
         // Right edge: aspect 2, so tan = 2.
         let right = camera.generate_ray(Vec2::new(200.0, 50.0)).direction;
         assert_relative_eq!(right.x / -right.z, 2.0, epsilon = 1e-5);
+    }
+
+    #[test]
+    fn film_positions_map_to_the_image_plane_one_unit_ahead() {
+        let camera = Camera::look_at(
+            Vec3A::new(1.0, 2.0, 3.0),
+            Vec3A::new(1.0, 2.0, 0.0),
+            Vec3A::Y,
+            90.0,
+            200,
+            100,
+        );
+        // Top-left corner: half a height (tan 45° = 1) up, two heights left.
+        let corner = camera.film_to_image_plane(Vec2::ZERO);
+        assert_relative_eq!(corner, Vec3A::new(-2.0, 1.0, -1.0), epsilon = 1e-6);
+        // Every point lies on the plane one unit along the view direction.
+        let point = camera.film_to_image_plane(Vec2::new(37.0, 81.5));
+        assert_relative_eq!(point.dot(camera.forward), 1.0, epsilon = 1e-6);
     }
 }

@@ -77,6 +77,7 @@ impl RenderArgs {
             sampler: self.sampler.unwrap_or(base.sampler),
             max_depth: self.max_depth.unwrap_or(base.max_depth),
             seed: self.seed.unwrap_or(base.seed),
+            ..base
         };
         settings
             .check()

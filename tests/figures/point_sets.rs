@@ -8,7 +8,8 @@
 //! side so the picture shows what changes from pixel to pixel, and what
 //! does not (the seed's fixed pattern).
 
-use common::sampling::{Dimensions, PixelSampler, SamplerKind};
+use common::math::Vec2;
+use common::sampling::{Dimension, PixelSampler, SamplerKind};
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -26,15 +27,7 @@ fn draw(kind: SamplerKind, path: &Path) -> Result<(), String> {
         )
         .map_err(|e| fail(&e))?;
     let panels = root.split_evenly((1, PIXELS as usize));
-    let mut sampler = PixelSampler::new(
-        kind,
-        Dimensions {
-            light: true,
-            ..Dimensions::FILM_ONLY
-        },
-        SPP,
-        1,
-    );
+    let mut sampler = PixelSampler::new(kind, SPP, 1);
     for (x, panel) in panels.iter().enumerate() {
         let mut chart = ChartBuilder::on(panel)
             .margin(8)
@@ -56,20 +49,23 @@ fn draw(kind: SamplerKind, path: &Path) -> Result<(), String> {
             )))
             .map_err(|e| fail(&e))?;
         sampler.start_pixel(x as u32, 0);
-        let points: Vec<_> = (0..SPP).map(|i| sampler.sample(i)).collect();
+        // Each sample's film position and its first light sample.
+        let points: Vec<(Vec2, Vec2)> = (0..SPP)
+            .map(|i| (sampler.start_sample(i), sampler.next_2d(Dimension::Light)))
+            .collect();
         // Film positions in blue, the same samples' light positions in red.
         chart
             .draw_series(
                 points
                     .iter()
-                    .map(|p| Circle::new((p.film.x, p.film.y), 3, BLUE.filled())),
+                    .map(|p| Circle::new((p.0.x, p.0.y), 3, BLUE.filled())),
             )
             .map_err(|e| fail(&e))?;
         chart
             .draw_series(
                 points
                     .iter()
-                    .map(|p| TriangleMarker::new((p.light.x, p.light.y), 4, RED.filled())),
+                    .map(|p| TriangleMarker::new((p.1.x, p.1.y), 4, RED.filled())),
             )
             .map_err(|e| fail(&e))?;
     }

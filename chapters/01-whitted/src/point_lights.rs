@@ -6,9 +6,9 @@
 //! lights of a scene that also has area lights, and for a zero-size
 //! rectangle light, a point whose intensity depends on direction.
 
+use crate::context::TraceContext;
 use crate::shading_point::ShadingPoint;
 use crate::shadow_ray::ShadowRay;
-use crate::tracer::TraceContext;
 use common::material::Material;
 use common::math::Vec3A;
 

@@ -6,8 +6,8 @@
 //! way. Split in two steps so that a caller can skip the (counted) ray
 //! when the light sends nothing that way.
 
+use crate::context::TraceContext;
 use crate::shading_point::ShadingPoint;
-use crate::tracer::TraceContext;
 use common::material::Material;
 use common::math::Vec3A;
 use common::ray::Ray;

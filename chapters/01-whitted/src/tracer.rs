@@ -1,185 +1,92 @@
-//! The tracer's steps, with Whitted's as the defaults (chapter 1).
+//! The tracer's steps, and how chapters chain them (chapter 1).
 //!
-//! The recursion is written once, in [`Tracer::radiance`]. It calls four
-//! steps, each a trait method a later chapter may override:
+//! The recursion is written once, in [`Outer::radiance`] (`recursion.rs`).
+//! It calls four steps, the methods of [`Tracer`]:
 //!
-//! | step | Whitted (here) | replaced in |
+//! | step | Whitted (chapter 1) | replaced in |
 //! | --- | --- | --- |
-//! | [`Tracer::camera_sample`] | pinhole ray through the film sample | chapter 4, depth of field (and 5, its time) |
-//! | [`Tracer::direct_light`] | one shadow ray per point light ([`crate::point_lights_radiance`]) | chapter 2, soft shadows |
+//! | [`Tracer::camera_ray`] | pinhole ray through the film sample | chapter 4 (the lens), chapter 5 (the time) |
+//! | [`Tracer::direct_light`] | one shadow ray per point light | chapter 2, soft shadows |
 //! | [`Tracer::reflected`] | the mirror ray | chapter 3, rough reflection |
 //! | [`Tracer::refracted`] | the Snell ray | chapter 3, rough refraction |
+//!
+//! Each chapter's tracer wraps the previous chapter's ([`Tracer::Previous`])
+//! and replaces only the steps its effect changes; every other step is
+//! forwarded to the previous chapter by the trait's default methods, so a
+//! chapter's `impl Tracer` is the list of what it changes, and nothing else.
+//!
+//! The two recursive steps receive the [`Outer`] tracer: the outermost one
+//! of the render. They trace their new ray through `outer.radiance`, so the
+//! recursion always re-enters through the outermost tracer, and chapter 5's
+//! steps apply at every depth even inside a step chapter 3 wrote. Only
+//! [`crate::render_with`] can make an `Outer`, so a step cannot recurse
+//! through an inner tracer by mistake: it would not compile.
 
-use crate::point_lights::point_lights_radiance;
-use crate::shading_point::ShadingPoint;
+use crate::context::TraceContext;
+use crate::recursion::Outer;
+use crate::{Bounce, ShadingPoint};
 use common::camera::Camera;
-use common::material::{FresnelModel, Material};
-use common::math::Vec3A;
-use common::optics::{fresnel_dielectric, reflect, refract};
+use common::material::Material;
+use common::math::{Vec2, Vec3A};
 use common::ray::Ray;
-use common::render::{CameraSample, RayCounts};
-use common::sampling::{Dimensions, PixelRng};
-use common::scene::Scene;
 
-/// What every step may use: the scene, the recursion limit, the pixel's
-/// random numbers and the ray counters.
-pub struct TraceContext<'a> {
-    /// The scene being rendered.
-    pub scene: &'a Scene,
-    /// Maximum number of reflection/refraction bounces.
-    pub max_depth: u32,
-    /// The pixel's generator for anything else a step draws at random; the
-    /// sample dimensions themselves come in the [`CameraSample`].
-    pub rng: &'a mut PixelRng,
-    /// Rays cast so far, by kind.
-    pub rays: &'a mut RayCounts,
-    /// The camera sample being traced, with its numbers for every sample
-    /// dimension (chapter 2 takes its light sample from it).
-    pub sample: CameraSample,
-}
-
-/// How much of the mirror and of the refracted ray a hit sees.
-struct SpecularSplit {
-    mirror: Vec3A,
-    transmitted: Vec3A,
-    refracted_direction: Option<Vec3A>,
-}
-
-/// Mirror and transmitted weights at `point`; on total internal reflection
-/// the transmitted share goes to the mirror ray, as energy must.
-fn specular_split(material: &Material, point: &ShadingPoint) -> SpecularSplit {
-    if !material.has_transmission() {
-        let mirror = match material.fresnel {
-            FresnelModel::Constant => material.mirror,
-            FresnelModel::Dielectric => Vec3A::splat(fresnel_dielectric(
-                point.to_viewer.dot(point.normal),
-                1.0 / material.ior,
-            )),
-        };
-        return SpecularSplit {
-            mirror,
-            transmitted: Vec3A::ZERO,
-            refracted_direction: None,
-        };
-    }
-    // ANCHOR: specular_split
-    // eta = n_incident / n_transmitted: entering goes from air into the material.
-    let eta = if point.entering {
-        1.0 / material.ior
-    } else {
-        material.ior
-    };
-    let refracted_direction = refract(point.incident, point.normal, eta);
-    let (mirror, transmitted) = match (material.fresnel, refracted_direction) {
-        (FresnelModel::Constant, Some(_)) => (material.mirror, material.transmission),
-        (FresnelModel::Constant, None) => (material.mirror + material.transmission, Vec3A::ZERO),
-        (FresnelModel::Dielectric, _) => {
-            let reflectance = fresnel_dielectric(point.to_viewer.dot(point.normal), eta);
-            (
-                Vec3A::splat(reflectance),
-                (1.0 - reflectance) * material.transmission,
-            )
-        }
-    };
-    // ANCHOR_END: specular_split
-    SpecularSplit {
-        mirror,
-        transmitted,
-        refracted_direction,
-    }
-}
-
-/// A ray tracer, as the sequence of steps of the Whitted recursion.
+// ANCHOR: tracer
+/// A ray tracer, as the steps of the Whitted recursion.
 pub trait Tracer: Sync {
-    /// The sample dimensions this tracer reads from [`CameraSample`] for
-    /// `scene`, beyond the film position (which every tracer uses).
-    /// Whitted's needs none; chapter 2 asks for the light's.
-    fn dimensions(&self, _scene: &Scene) -> Dimensions {
-        Dimensions::FILM_ONLY
+    /// The tracer this one extends: its steps are this one's unless
+    /// replaced. (Chapter 1's [`crate::Whitted`] extends nothing and
+    /// defines every step; it names itself here.)
+    type Previous: Tracer;
+
+    /// The previous chapter's tracer.
+    fn previous(&self) -> &Self::Previous;
+
+    /// Step 1: the camera ray of a camera sample at film position `film`
+    /// (in pixels), drawing any further camera dimension (lens, time) from
+    /// `context.sampler`.
+    fn camera_ray(&self, camera: &Camera, film: Vec2, context: &mut TraceContext) -> Ray {
+        self.previous().camera_ray(camera, film, context)
     }
 
-    // ANCHOR: camera_sample
-    /// Step 1: the radiance seen by one camera sample.
-    fn camera_sample(
-        &self,
-        camera: &Camera,
-        sample: &CameraSample,
-        context: &mut TraceContext,
-    ) -> Vec3A {
-        context.rays.camera += 1;
-        self.radiance(&camera.generate_ray(sample.film), 0, context)
-    }
-    // ANCHOR_END: camera_sample
-
-    // ANCHOR: radiance
-    /// The recursion: radiance arriving along `ray`, `depth` bounces deep.
-    fn radiance(&self, ray: &Ray, depth: u32, context: &mut TraceContext) -> Vec3A {
-        let Some(hit) = context.scene.intersect(ray) else {
-            return context.scene.background;
-        };
-        let scene = context.scene;
-        let material = scene.material(hit.material);
-        let point = ShadingPoint::new(ray, &hit);
-        // Emission is zero except on a light (chapter 2).
-        let mut radiance = hit.emitted + material.ambient;
-        if material.reflects_light_sources() {
-            radiance += self.direct_light(&point, material, context);
-        }
-        if depth < context.max_depth {
-            let split = specular_split(material, &point);
-            if split.mirror != Vec3A::ZERO {
-                let mirror_direction = reflect(point.incident, point.normal);
-                radiance += split.mirror * self.reflected(&point, mirror_direction, depth, context);
-            }
-            if let (Some(direction), true) =
-                (split.refracted_direction, split.transmitted != Vec3A::ZERO)
-            {
-                radiance += split.transmitted * self.refracted(&point, direction, depth, context);
-            }
-        }
-        radiance
-    }
-    // ANCHOR_END: radiance
-
-    // ANCHOR: direct_light
-    /// Step 2: light arriving straight from the light sources and reflected
-    /// towards the viewer: one shadow ray per point light.
+    /// Step 2: light arriving straight from the light sources at `point`
+    /// and reflected towards the viewer.
     fn direct_light(
         &self,
         point: &ShadingPoint,
         material: &Material,
         context: &mut TraceContext,
     ) -> Vec3A {
-        let albedo = material.albedo_at(&context.scene.textures, point.uv);
-        point_lights_radiance(point, material, albedo, context)
+        self.previous().direct_light(point, material, context)
     }
-    // ANCHOR_END: direct_light
 
-    // ANCHOR: reflected
-    /// Step 3: radiance arriving along the mirror direction.
-    fn reflected(
+    /// Step 3: radiance arriving along the mirror direction at `point`, for
+    /// a ray that will be `bounce` deep; traced through `outer`.
+    fn reflected<T: Tracer>(
         &self,
+        outer: Outer<T>,
         point: &ShadingPoint,
+        material: &Material,
         mirror_direction: Vec3A,
-        depth: u32,
+        bounce: Bounce,
         context: &mut TraceContext,
     ) -> Vec3A {
-        context.rays.reflection += 1;
-        self.radiance(&point.spawn_ray(mirror_direction), depth + 1, context)
+        self.previous()
+            .reflected(outer, point, material, mirror_direction, bounce, context)
     }
-    // ANCHOR_END: reflected
 
-    // ANCHOR: refracted
-    /// Step 4: radiance arriving along the refracted direction.
-    fn refracted(
+    /// Step 4: radiance arriving along the refracted direction at `point`,
+    /// for a ray that will be `bounce` deep; traced through `outer`.
+    fn refracted<T: Tracer>(
         &self,
+        outer: Outer<T>,
         point: &ShadingPoint,
+        material: &Material,
         refracted_direction: Vec3A,
-        depth: u32,
+        bounce: Bounce,
         context: &mut TraceContext,
     ) -> Vec3A {
-        context.rays.refraction += 1;
-        self.radiance(&point.spawn_ray(refracted_direction), depth + 1, context)
+        self.previous()
+            .refracted(outer, point, material, refracted_direction, bounce, context)
     }
-    // ANCHOR_END: refracted
 }
+// ANCHOR_END: tracer

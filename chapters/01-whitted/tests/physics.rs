@@ -120,8 +120,7 @@ fn index_one_glass_is_invisible() {
 #[test]
 fn total_internal_reflection_keeps_the_energy() {
     use common::ray::Ray;
-    use common::sampling::PixelRng;
-    use whitted::{TraceContext, Tracer, Whitted};
+    use whitted::{Whitted, trace_one_ray};
     for material in [
         "mirror = 0.2\ntransmission = 0.8",
         "transmission = 1.0\nfresnel = true",
@@ -137,16 +136,7 @@ fn total_internal_reflection_keeps_the_energy() {
         for angle in angles {
             let (sin, cos) = angle.to_radians().sin_cos();
             let ray = Ray::new(Vec3A::new(0.0, -1.0, 0.0), Vec3A::new(sin, cos, 0.0));
-            let mut rng = PixelRng::for_pixel(0, 0, 0);
-            let mut rays = Default::default();
-            let mut context = TraceContext {
-                scene: &scene,
-                max_depth: 4,
-                rng: &mut rng,
-                rays: &mut rays,
-                sample: Default::default(),
-            };
-            let radiance = Whitted.radiance(&ray, 0, &mut context);
+            let (radiance, _) = trace_one_ray(&Whitted, &scene, &ray, 4);
             assert!(
                 (radiance - Vec3A::splat(0.5)).abs().max_element() < 1e-5,
                 "{material:?} at {angle} degrees: {radiance:?}"

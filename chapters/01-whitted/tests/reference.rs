@@ -60,6 +60,10 @@ fn a_five_percent_error_fails_the_check() {
 
     struct TooBright;
     impl Tracer for TooBright {
+        type Previous = Whitted;
+        fn previous(&self) -> &Whitted {
+            &Whitted
+        }
         fn direct_light(
             &self,
             point: &ShadingPoint,

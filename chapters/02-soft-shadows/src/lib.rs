@@ -3,11 +3,13 @@
 //! Cook, Porter and Carpenter, "Distributed Ray Tracing" (SIGGRAPH 1984):
 //! a light with an area casts a penumbra, and the direct light a point
 //! receives is an integral over the light, estimated by shadow rays to
-//! points on it. [`SoftShadows`] is chapter 1's [`Tracer`] with exactly one
-//! step replaced, [`Tracer::direct_light`]: point lights exactly as in
-//! chapter 1 ([`whitted::point_lights_radiance`]), then each rectangle light
-//! by one of two estimators ([`Estimator`]) and one of two ways to choose
-//! its points ([`LightSampling`], in [`light_sampler`]).
+//! points on it. [`SoftShadows`] is chapter 1's [`Tracer`] with one step
+//! replaced, [`Tracer::direct_light`]: point lights exactly as in chapter 1
+//! ([`whitted::point_lights_radiance`]), then each rectangle light by one of
+//! two estimators ([`Estimator`]) and one of two ways to choose its points
+//! ([`LightSampling`], in [`light_sampler`]). Each light sample is a sample
+//! dimension of its own: one per rectangle light at every shading point, so
+//! a second bounce or a second light never reuses the first's numbers.
 
 pub mod light_sampler;
 mod options;
@@ -19,10 +21,11 @@ use common::light::RectangleLight;
 use common::material::Material;
 use common::math::{Vec2, Vec3A};
 use common::render::{Progress, Render, RenderSettings};
-use common::sampling::{Dimensions, ShadowPattern};
+use common::sampling::{Dimension, ShadowPattern};
 use common::scene::Scene;
 use whitted::{
-    ShadingPoint, ShadowRay, TraceContext, Tracer, point_light_radiance, point_lights_radiance,
+    ShadingPoint, ShadowRay, TraceContext, Tracer, Whitted, point_light_radiance,
+    point_lights_radiance,
 };
 
 // ANCHOR: estimator
@@ -30,9 +33,9 @@ use whitted::{
 /// come from.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Estimator {
-    /// One light sample per camera sample, from the sampler's light
-    /// dimension, so stratified across the pixel's samples (Cook 1984):
-    /// the default.
+    /// One light sample per camera sample, from a light dimension of the
+    /// sampler (one per light and bounce), so stratified across the pixel's
+    /// samples (Cook 1984): the default.
     CameraSample,
     /// `k²` shadow rays per visible point and light, one per cell of a
     /// `k × k` grid on the light, averaged (the seed project's 16), jittered
@@ -60,18 +63,14 @@ impl Default for SoftShadows {
     }
 }
 
+// ANCHOR: soft_shadows_tracer
 impl Tracer for SoftShadows {
-    // ANCHOR: dimensions
-    /// The light dimension, when a rectangle light will read it.
-    fn dimensions(&self, scene: &Scene) -> Dimensions {
-        let reads_light = self.estimator == Estimator::CameraSample
-            && scene.rectangle_lights.iter().any(|light| !light.is_point());
-        Dimensions {
-            light: reads_light,
-            ..Dimensions::FILM_ONLY
-        }
+    type Previous = Whitted;
+
+    fn previous(&self) -> &Whitted {
+        &Whitted
     }
-    // ANCHOR_END: dimensions
+    // ANCHOR_END: soft_shadows_tracer
 
     // ANCHOR: direct_light
     /// Point lights as in chapter 1, plus every rectangle light.
@@ -116,27 +115,27 @@ impl SoftShadows {
                 context,
             );
         }
-        let Some(sampler) = LightSampler::new(light, self.light_sampling, point.geometry.point)
-        else {
-            return Vec3A::ZERO;
-        };
-        let shade = |u: Vec2, context: &mut TraceContext| {
-            light_sample_radiance(
-                point,
-                material,
-                albedo,
-                light.radiance,
-                &sampler,
-                u,
-                context,
-            )
+        let sampler = LightSampler::new(light, self.light_sampling, point.geometry.point);
+        let shade = |u: Vec2, context: &mut TraceContext| match &sampler {
+            Some(sampler) => {
+                light_sample_radiance(point, material, albedo, light.radiance, sampler, u, context)
+            }
+            // Behind the light, or in its plane: no light arrives.
+            None => Vec3A::ZERO,
         };
         match &self.estimator {
-            Estimator::CameraSample => shade(context.sample.light, context),
+            // The light's own dimension, drawn even where the point is not
+            // lit, so that a path's dimensions come in the same order in
+            // every sample of the pixel.
+            Estimator::CameraSample => {
+                let u = context.sampler.next_2d(Dimension::Light);
+                shade(u, context)
+            }
+            Estimator::ShadowRays(_) if sampler.is_none() => Vec3A::ZERO,
             Estimator::ShadowRays(pattern) => {
                 let mut sum = Vec3A::ZERO;
                 for cell in 0..pattern.cells() {
-                    let u = pattern.point(cell, context.rng);
+                    let u = pattern.point(cell, context.sampler.tracer_rng());
                     sum += shade(u, context);
                 }
                 sum / pattern.cells() as f32

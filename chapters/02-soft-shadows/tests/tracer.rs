@@ -5,15 +5,15 @@
 
 mod support;
 
-use common::math::{Vec2, Vec3A};
+use common::math::Vec3A;
 use common::ray::Ray;
-use common::render::{CameraSample, Progress, RenderSettings};
-use common::sampling::{PixelRng, ShadowJitter, ShadowPattern};
+use common::render::{Progress, RenderSettings};
+use common::sampling::{PixelSampler, SamplerKind, ShadowJitter, ShadowPattern};
 use common::scene::Scene;
 use soft_shadows::{Estimator, LightSampling, SoftShadows};
 use std::path::Path;
 use support::lambert_irradiance;
-use whitted::{ShadingPoint, TraceContext, Tracer, Whitted};
+use whitted::{RayTreeLimits, ShadingPoint, TraceContext, Tracer, Whitted, trace_one_ray};
 
 fn scene_from(text: &str) -> Scene {
     Scene::parse(text, Path::new("inline.toml")).unwrap_or_else(|e| panic!("{e}"))
@@ -36,30 +36,28 @@ fn floor_under(light: &str) -> Scene {
     ))
 }
 
-/// `direct_light` at the floor point below `(x, z)`, seen from just above (below the lights).
+/// `direct_light` at the floor point below `(x, z)`, seen from just above
+/// (below the lights), for the sampler's current camera sample.
 fn direct_light_at(
     tracer: &impl Tracer,
     scene: &Scene,
     x: f32,
     z: f32,
-    light: Vec2,
-    rng: &mut PixelRng,
+    sampler: &mut PixelSampler,
 ) -> Vec3A {
     let ray = Ray::new(Vec3A::new(x, 1.0, z), Vec3A::NEG_Y);
     let hit = scene.intersect(&ray).expect("the floor");
     let point = ShadingPoint::new(&ray, &hit);
     let mut rays = Default::default();
-    let mut context = TraceContext {
-        scene,
-        max_depth: 0,
-        rng,
-        rays: &mut rays,
-        sample: CameraSample {
-            light,
-            ..Default::default()
-        },
-    };
+    let mut context = TraceContext::new(scene, RayTreeLimits::new(0), sampler, &mut rays);
     tracer.direct_light(&point, scene.material(hit.material), &mut context)
+}
+
+/// A sampler of `spp` stratified samples, at the first pixel.
+fn stratified_sampler(spp: u32, seed: u64) -> PixelSampler {
+    let mut sampler = PixelSampler::new(SamplerKind::Stratified, spp, seed);
+    sampler.start_pixel(0, 0);
+    sampler
 }
 
 #[test]
@@ -90,7 +88,7 @@ fn a_zero_size_light_is_a_cosine_weighted_point_light() {
          normal = [0.6, -0.8, 0]\nintensity = 7",
     );
     let normal = Vec3A::new(0.6, -0.8, 0.0);
-    let mut rng = PixelRng::for_pixel(0, 0, 0);
+    let mut sampler = stratified_sampler(1, 0);
     for (x, z) in [(0.0, 0.0), (2.0, -1.0), (-3.0, 0.5), (5.0, 5.0)] {
         let to_point = (Vec3A::new(x, 0.0, z) - Vec3A::new(0.3, 2.0, 0.1)).normalize();
         let point_light = floor_under(
@@ -102,15 +100,9 @@ fn a_zero_size_light_is_a_cosine_weighted_point_light() {
             position: Vec3A::new(0.3, 2.0, 0.1),
             intensity: Vec3A::splat(7.0 * to_point.dot(normal).max(0.0)),
         });
-        let ours = direct_light_at(
-            &SoftShadows::default(),
-            &zero_size,
-            x,
-            z,
-            Vec2::splat(0.5),
-            &mut rng,
-        );
-        let whitted = direct_light_at(&Whitted, &point_light, x, z, Vec2::splat(0.5), &mut rng);
+        sampler.start_sample(0);
+        let ours = direct_light_at(&SoftShadows::default(), &zero_size, x, z, &mut sampler);
+        let whitted = direct_light_at(&Whitted, &point_light, x, z, &mut sampler);
         assert_eq!(ours, whitted, "at ({x}, {z})");
         assert!(ours.is_finite());
     }
@@ -165,21 +157,17 @@ fn every_estimator_converges_to_the_closed_form() {
                 light_sampling,
                 estimator: estimator.clone(),
             };
-            let mut rng = PixelRng::for_pixel(5, 0, 0);
             for (x, z) in [(0.0, 0.0), (1.5, 0.3), (-2.5, -2.0)] {
                 let exact = lambert_irradiance(&light, Vec3A::new(x, 0.0, z), Vec3A::Y)
                     / std::f64::consts::PI;
-                let k = 64;
+                let spp = 64 * 64;
+                let mut sampler = stratified_sampler(spp, 5);
                 let mut sum = 0.0f64;
-                for cell in 0..k * k {
-                    // Stratified light numbers, as the sampler gives them.
-                    let u = Vec2::new(
-                        ((cell % k) as f32 + rng.uniform()) / k as f32,
-                        ((cell / k) as f32 + rng.uniform()) / k as f32,
-                    );
-                    sum += direct_light_at(&tracer, &scene, x, z, u, &mut rng).x as f64;
+                for index in 0..spp {
+                    sampler.start_sample(index);
+                    sum += direct_light_at(&tracer, &scene, x, z, &mut sampler).x as f64;
                 }
-                let mean = sum / (k * k) as f64;
+                let mean = sum / spp as f64;
                 // The constant jitter's estimate is the same at every call:
                 // a fixed 16-point quadrature, accurate here to about 1%.
                 let limit = if matches!(&estimator, Estimator::ShadowRays(p) if *p == ShadowPattern::new(ShadowJitter::ConstantJitter, 4, 1))
@@ -204,22 +192,16 @@ fn lights_are_seen_from_the_front_only_and_cast_no_shadow() {
     let scene = floor_under(
         "corner = [-1, 2, -1]\nedge_u = [2, 0, 0]\nedge_v = [0, 0, 2]\nradiance = [1, 2, 3]",
     );
-    let mut rng = PixelRng::for_pixel(0, 0, 0);
-    let mut rays = Default::default();
-    let mut context = TraceContext {
-        scene: &scene,
-        max_depth: 2,
-        rng: &mut rng,
-        rays: &mut rays,
-        sample: Default::default(),
-    };
     let from_below = Ray::new(Vec3A::new(0.2, 1.0, 0.3), Vec3A::Y);
     assert_eq!(
-        Whitted.radiance(&from_below, 0, &mut context),
+        trace_one_ray(&Whitted, &scene, &from_below, 2).0,
         Vec3A::new(1.0, 2.0, 3.0)
     );
     let from_above = Ray::new(Vec3A::new(0.2, 3.0, 0.3), Vec3A::NEG_Y);
-    assert_eq!(Whitted.radiance(&from_above, 0, &mut context), Vec3A::ZERO);
+    assert_eq!(
+        trace_one_ray(&Whitted, &scene, &from_above, 2).0,
+        Vec3A::ZERO
+    );
     let through = Ray::new(Vec3A::new(0.2, 3.0, 0.3), Vec3A::NEG_Y);
     assert!(!scene.occluded(&through, 2.5), "the light is no occluder");
 }

@@ -4,7 +4,7 @@
 //! command line; both paths go through [`RenderSettings::check`], so no
 //! input can ask for an absurd image before anything is allocated.
 
-use crate::sampling::SamplerKind;
+use crate::sampling::{SamplerKind, SamplerOverrides};
 
 /// The largest image width or height accepted.
 pub const MAX_DIMENSION: u32 = 16_384;
@@ -27,6 +27,8 @@ pub struct RenderSettings {
     pub spp: u32,
     /// How the samples are placed.
     pub sampler: SamplerKind,
+    /// Another kind for the dimensions of some purposes (none by default).
+    pub sampler_overrides: SamplerOverrides,
     /// Maximum number of reflection and refraction bounces.
     pub max_depth: u32,
     /// Seed of the per-pixel random number generators.
@@ -40,6 +42,7 @@ impl Default for RenderSettings {
             height: 240,
             spp: 16,
             sampler: SamplerKind::Stratified,
+            sampler_overrides: SamplerOverrides::NONE,
             max_depth: 5,
             seed: 0,
         }
@@ -69,11 +72,16 @@ impl RenderSettings {
                 self.spp
             ));
         }
-        if self.sampler.needs_square_spp() && self.strata_per_axis().pow(2) != self.spp {
+        let tiled = std::iter::once(self.sampler)
+            .chain(self.sampler_overrides.kinds())
+            .find(|kind| kind.needs_square_spp());
+        if let Some(kind) = tiled
+            && self.strata_per_axis().pow(2) != self.spp
+        {
             return Err(format!(
                 "spp must be a perfect square (1, 4, 9, 16, 25, ...) so that k x k strata tile \
-                 the pixel, got {} (for the {} sampler; independent and sobol take any spp)",
-                self.spp, self.sampler
+                 the pixel, got {} (for the {kind} sampler; independent and sobol take any spp)",
+                self.spp
             ));
         }
         if self.max_depth > MAX_DEPTH {

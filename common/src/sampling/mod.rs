@@ -1,11 +1,11 @@
 //! Random numbers and sample patterns (chapter 1).
 //!
 //! Chapter 1 needs one sample dimension, the position of each camera ray
-//! inside its pixel; every later chapter adds one more (design table in the
-//! book's introduction). [`PixelSampler`] gives each camera sample all the
-//! dimensions a chapter asks for, by the strategy a render chooses
-//! ([`SamplerKind`]); [`ShadowPattern`] reproduces the seed project's
-//! shadow-ray grid for chapter 2.
+//! inside its pixel; every later chapter adds more (design table in the
+//! book's introduction). [`PixelSampler`] gives each camera sample its film
+//! position and then every further dimension its path draws, in order, by
+//! the strategy a render chooses ([`SamplerKind`]); [`ShadowPattern`]
+//! reproduces the 2005 project's shadow-ray grid for chapter 2.
 
 mod pixel_rng;
 mod sampler;
@@ -14,6 +14,7 @@ mod stratified;
 pub mod warps;
 
 pub use pixel_rng::PixelRng;
-pub use sampler::{Dimension, Dimensions, PixelSampler, SamplePoint, SamplerKind, UNUSED_VALUE};
+pub use sampler::{Dimension, PixelSampler, SamplerKind, SamplerOverrides};
 pub use shadow_pattern::{ShadowJitter, ShadowPattern};
+pub(crate) use stratified::keep_in_stratum;
 pub use stratified::{stratified_1d, stratified_2d};

@@ -15,7 +15,7 @@ pub struct PixelRng(Pcg32);
 
 /// SplitMix64's finaliser (Steele, Lea and Flood 2014): scrambles the pixel
 /// index and seed so neighbouring pixels get unrelated PCG states.
-fn mix64(mut z: u64) -> u64 {
+pub(crate) fn mix64(mut z: u64) -> u64 {
     z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
     z ^ (z >> 31)
@@ -41,6 +41,12 @@ impl PixelRng {
     /// 32 random bits.
     pub fn next_u32(&mut self) -> u32 {
         self.0.next_u32()
+    }
+
+    /// 64 random bits: two [`next_u32`](Self::next_u32), the first in the
+    /// low half.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0.next_u64()
     }
 
     /// A uniform integer in `0..bound` (`bound > 0`), without the bias of

@@ -170,6 +170,7 @@ fn render_settings(description: &RenderDescription) -> Check<RenderSettings> {
         sampler: description.sampler.unwrap_or(defaults.sampler),
         max_depth: description.max_depth.unwrap_or(defaults.max_depth),
         seed: description.seed.unwrap_or(defaults.seed),
+        ..defaults
     };
     settings.check()?;
     Ok(settings)

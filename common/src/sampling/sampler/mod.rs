@@ -1,40 +1,47 @@
-//! The sampler: every number a camera sample needs (chapters 1 to 5).
+//! The sampler: the numbers of every sample dimension a path draws
+//! (chapters 1 to 5).
 //!
 //! A pixel's value is an integral, and each chapter integrates over one more
 //! dimension: the film position inside the pixel (chapter 1), a point on an
 //! area light (2), a direction in a glossy lobe (3), a point on the lens (4)
-//! and an instant of the shutter interval (5). [`PixelSampler`] gives every
-//! camera sample of a pixel all of them, each in `[0, 1)`, as a
-//! [`SamplePoint`]. A chapter asks for the [`Dimensions`] it uses and pays
-//! nothing for the others: they are never drawn and stay at
-//! [`UNUSED_VALUE`].
+//! and an instant of the shutter interval (5). A path does not know in
+//! advance how many numbers it needs: two lights take two light samples, a
+//! second glossy bounce takes a second gloss sample. So, as in pbrt-v4
+//! (`Sampler::Get1D`/`Get2D`, section 8.3), the dimensions are an open
+//! sequence: [`PixelSampler::start_sample`] gives the film position and
+//! restarts the sequence, and every later [`PixelSampler::next_2d`] or
+//! [`PixelSampler::next_1d`] takes the next dimension. The film is
+//! dimension 0; a path then draws, in a fixed order, the lens and the time
+//! of its camera ray (chapters 4 and 5), and at each bounce one light sample
+//! per area light and one gloss sample per rough lobe. Dimension `d` of
+//! sample `i` is a function of the seed, the pixel, `d` and `i` only, so a
+//! chapter that draws nothing beyond the film pays nothing for the others,
+//! and no bounce reuses another's numbers.
 //!
-//! Where the points go is the [`SamplerKind`], chosen per render:
+//! Where the points go is the [`SamplerKind`], chosen per render, and it
+//! may differ per [`Dimension`] (the purpose a dimension is drawn for,
+//! [`SamplerOverrides`]):
 //!
-//! | kind | points | spp |
-//! | --- | --- | --- |
-//! | `independent` | uniform random | any |
-//! | `stratified` | `k × k` jittered strata (`spp` intervals in 1D), each dimension's strata permuted per pixel | `k²` |
-//! | `fixed_pattern` | one jittered pattern, the same in every pixel (the seed project's scheme) | `k²` |
-//! | `sobol` | Owen-scrambled Sobol points, scrambled per pixel | any, best a power of two |
+//! | kind | points | spp | file |
+//! | --- | --- | --- | --- |
+//! | `independent` | uniform random | any | `independent.rs` |
+//! | `stratified` | `k × k` jittered strata (`spp` intervals in 1D), strata permuted per pixel and dimension | `k²` | `stratified.rs` |
+//! | `fixed_pattern` | the stratified points of one pixel, reused in every pixel (the 2005 project's scheme) | `k²` | `stratified.rs` |
+//! | `sobol` | Owen-scrambled Sobol points, scrambled per pixel and dimension | any, best a power of two | `sobol.rs` |
 //!
 //! The strategies follow pbrt-v4, sections 8.4 (`IndependentSampler`),
-//! 8.5 (`StratifiedSampler`) and 8.7 (`PaddedSobolSampler`); the per-dimension
-//! permutations are the modern form of the look-up tables with which Cook,
-//! Porter and Carpenter ("Distributed Ray Tracing", 1984) kept the dimensions
-//! of a sample from lining up.
+//! 8.5 (`StratifiedSampler`) and 8.7 (`PaddedSobolSampler`); the
+//! per-dimension permutations are the modern form of the look-up tables
+//! with which Cook, Porter and Carpenter ("Distributed Ray Tracing", 1984)
+//! kept the dimensions of a sample from lining up.
 //!
-//! Random numbers: every dimension draws from a stream of its own, seeded
-//! from the render seed, the dimension and the pixel. The film's stream is
-//! the pixel's generator [`PixelRng::for_pixel`]`(seed, x, y)`, consumed
-//! exactly as chapter 1 always has (two numbers per sample, x then y), so
-//! chapter 1's images do not change. Whatever else a tracer draws at random
-//! comes from [`PixelSampler::tracer_rng`], one more stream. So neither
-//! asking for a dimension nor drawing in the tracer ever moves the samples
-//! of another dimension: chapter 2's film samples are chapter 1's, and the
-//! values of sample `i` depend only on the seed, the pixel and `i`.
+//! The film dimension is drawn, for the independent and stratified kinds,
+//! from the pixel's generator [`PixelRng::for_pixel`]`(seed, x, y)`, two
+//! numbers per sample in order, exactly as chapter 1 always has, so chapter
+//! 1's images never change. Whatever else a tracer draws at random (the
+//! 2005 project's shadow-ray jitter, say) comes from
+//! [`PixelSampler::tracer_rng`], a stream of its own.
 
-mod fixed_pattern;
 mod independent;
 mod sobol;
 mod stratified;
@@ -42,13 +49,9 @@ mod stratified;
 mod tests;
 
 use super::PixelRng;
-use super::pixel_rng::derive_seed;
+use super::pixel_rng::{derive_seed, mix64};
 use crate::math::Vec2;
-use fixed_pattern::FixedPattern;
-use independent::Independent;
-use sobol::Sobol;
 use std::fmt;
-use stratified::Stratified;
 
 // ANCHOR: sampler_kind
 /// How a render places its samples (`--sampler`, or `sampler` in the
@@ -101,10 +104,13 @@ impl fmt::Display for SamplerKind {
     }
 }
 
-/// One dimension of the integral behind a pixel.
+// ANCHOR: dimension
+/// What a sample dimension is drawn for. It picks the dimension's
+/// [`SamplerKind`] (see [`SamplerOverrides`]); its place in the sequence
+/// is the order in which the path draws it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Dimension {
-    /// Position inside the pixel (chapter 1), 2D.
+    /// Position inside the pixel (chapter 1), 2D: always dimension 0.
     Film,
     /// Point on an area light (chapter 2), 2D.
     Light,
@@ -115,9 +121,10 @@ pub enum Dimension {
     /// Instant in the shutter interval (chapter 5), 1D.
     Time,
 }
+// ANCHOR_END: dimension
 
 impl Dimension {
-    /// Every dimension, in the order a sample draws them.
+    /// Every purpose.
     pub const ALL: [Dimension; 5] = [
         Dimension::Film,
         Dimension::Light,
@@ -125,219 +132,222 @@ impl Dimension {
         Dimension::Lens,
         Dimension::Time,
     ];
-
-    /// Whether the dimension has two coordinates (all but time).
-    pub fn is_2d(self) -> bool {
-        self != Dimension::Time
-    }
-
-    /// Position in [`Dimension::ALL`].
-    fn index(self) -> usize {
-        self as usize
-    }
 }
 
-// ANCHOR: dimensions
-/// The dimensions a chapter asks for, beyond the film position, which every
-/// chapter uses.
+// ANCHOR: sampler_overrides
+/// Another sampler kind for the dimensions of some purposes than the
+/// render's own (the 2005 project shares one time pattern among all pixels
+/// while jittering the rest per pixel: `time: Some(FixedPattern)`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct Dimensions {
-    /// A point on an area light (chapter 2).
-    pub light: bool,
-    /// A direction in a glossy lobe (chapter 3).
-    pub gloss: bool,
-    /// A point on the lens (chapter 4).
-    pub lens: bool,
-    /// An instant of the shutter interval (chapter 5).
-    pub time: bool,
+pub struct SamplerOverrides {
+    /// The kind of area-light samples, if not the render's.
+    pub light: Option<SamplerKind>,
+    /// The kind of glossy-lobe samples, if not the render's.
+    pub gloss: Option<SamplerKind>,
+    /// The kind of lens samples, if not the render's.
+    pub lens: Option<SamplerKind>,
+    /// The kind of shutter times, if not the render's.
+    pub time: Option<SamplerKind>,
 }
-// ANCHOR_END: dimensions
+// ANCHOR_END: sampler_overrides
 
-impl Dimensions {
-    /// Only the film position: chapter 1.
-    pub const FILM_ONLY: Self = Self {
-        light: false,
-        gloss: false,
-        lens: false,
-        time: false,
+impl SamplerOverrides {
+    /// No overrides: one kind for every dimension.
+    pub const NONE: Self = Self {
+        light: None,
+        gloss: None,
+        lens: None,
+        time: None,
     };
 
-    /// Every dimension: chapter 5.
-    pub const ALL: Self = Self {
-        light: true,
-        gloss: true,
-        lens: true,
-        time: true,
-    };
-
-    /// Whether samples get `dimension` (the film always).
-    pub fn contains(self, dimension: Dimension) -> bool {
-        match dimension {
-            Dimension::Film => true,
+    /// The kind of dimensions drawn for `purpose` in a render of `kind`.
+    pub fn kind(&self, kind: SamplerKind, purpose: Dimension) -> SamplerKind {
+        let chosen = match purpose {
+            Dimension::Film => None,
             Dimension::Light => self.light,
             Dimension::Gloss => self.gloss,
             Dimension::Lens => self.lens,
             Dimension::Time => self.time,
-        }
+        };
+        chosen.unwrap_or(kind)
     }
-}
 
-/// Every coordinate of a dimension that was not asked for: the middle of
-/// `[0, 1)`, never drawn from any generator.
-pub const UNUSED_VALUE: f32 = 0.5;
-
-/// All the numbers of one camera sample, each coordinate in `[0, 1)`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SamplePoint {
-    /// Offset of the sample inside its pixel.
-    pub film: Vec2,
-    /// Point on an area light.
-    pub light: Vec2,
-    /// Direction in a glossy lobe.
-    pub gloss: Vec2,
-    /// Point on the lens.
-    pub lens: Vec2,
-    /// Instant of the shutter interval.
-    pub time: f32,
-}
-
-impl SamplePoint {
-    /// The coordinates of `dimension`: two, or one for time.
-    pub fn coordinates(&self, dimension: Dimension) -> &[f32] {
-        match dimension {
-            Dimension::Film => self.film.as_ref(),
-            Dimension::Light => self.light.as_ref(),
-            Dimension::Gloss => self.gloss.as_ref(),
-            Dimension::Lens => self.lens.as_ref(),
-            Dimension::Time => std::slice::from_ref(&self.time),
-        }
+    /// Every kind in use besides the render's own.
+    pub fn kinds(&self) -> impl Iterator<Item = SamplerKind> {
+        [self.light, self.gloss, self.lens, self.time]
+            .into_iter()
+            .flatten()
     }
-}
-
-/// What each strategy implements: where sample `index` of the current
-/// pixel lies in one dimension.
-trait Strategy {
-    /// Prepares pixel `(x, y)`: seeds streams, draws permutations.
-    fn start_pixel(&mut self, x: u32, y: u32, dimensions: Dimensions);
-    /// The 2D value of a 2D `dimension`.
-    fn sample_2d(&mut self, dimension: Dimension, index: u32) -> Vec2;
-    /// The value of the 1D `dimension`.
-    fn sample_1d(&mut self, dimension: Dimension, index: u32) -> f32;
-}
-
-/// The strategies, matched once per dimension of a sample: no dynamic
-/// dispatch and no allocation on the hot path.
-#[derive(Clone, Debug)]
-enum Strategies {
-    Independent(Independent),
-    Stratified(Stratified),
-    FixedPattern(FixedPattern),
-    Sobol(Sobol),
-}
-
-/// Calls the same [`Strategy`] method on whichever strategy is in use.
-macro_rules! with_strategy {
-    ($strategies:expr, $strategy:ident => $call:expr) => {
-        match $strategies {
-            Strategies::Independent($strategy) => $call,
-            Strategies::Stratified($strategy) => $call,
-            Strategies::FixedPattern($strategy) => $call,
-            Strategies::Sobol($strategy) => $call,
-        }
-    };
 }
 
 // ANCHOR: pixel_sampler
 /// The samples of one pixel after another: create one per row (or thread),
-/// call [`start_pixel`](Self::start_pixel), then [`sample`](Self::sample)
-/// for indices `0, 1, …, spp − 1` in order.
+/// call [`start_pixel`](Self::start_pixel), then for each index `0, 1, …,
+/// spp − 1` in order [`start_sample`](Self::start_sample) followed by as
+/// many [`next_2d`](Self::next_2d)/[`next_1d`](Self::next_1d) as the path
+/// needs.
 #[derive(Clone, Debug)]
 pub struct PixelSampler {
     kind: SamplerKind,
-    dimensions: Dimensions,
+    overrides: SamplerOverrides,
     spp: u32,
-    /// Seed of the tracer's streams, derived from the render seed.
-    tracer_seed: u64,
+    strata_per_axis: u32,
+    seed: u64,
+    /// The current pixel.
+    pixel: (u32, u32),
+    /// The film's generator for the current pixel (independent and
+    /// stratified kinds; the fixed pattern's is the same in every pixel).
+    film_rng: PixelRng,
     /// The current pixel's stream for whatever the tracer draws.
     tracer_rng: PixelRng,
-    strategy: Strategies,
-    /// The index `sample` expects next (checked in debug builds).
-    next_index: u32,
+    /// The current sample's index, and the next dimension it draws.
+    index: u32,
+    next_dimension: u32,
 }
 // ANCHOR_END: pixel_sampler
 
+/// Seed purposes (see [`derive_seed`]): a family tag, plus the dimension
+/// number for the families drawn per dimension.
+const STRATIFIED_PURPOSE: u64 = 0x100;
+const FIXED_PATTERN_PURPOSE: u64 = 0x200;
+const SOBOL_PURPOSE: u64 = 0x300;
+const INDEPENDENT_PURPOSE: u64 = 0x600;
+const TRACER_PURPOSE: u64 = 0x500;
+
 impl PixelSampler {
-    /// A sampler of `spp` samples per pixel for a render seeded with `seed`.
+    /// A sampler of `spp` samples per pixel of `kind` for a render seeded
+    /// with `seed`.
     ///
     /// # Panics
     /// If `spp` is 0, above 65536, or not a perfect square for a kind that
     /// needs one ([`crate::render::RenderSettings::check`] reports these as
     /// errors first).
-    pub fn new(kind: SamplerKind, dimensions: Dimensions, spp: u32, seed: u64) -> Self {
+    pub fn new(kind: SamplerKind, spp: u32, seed: u64) -> Self {
+        Self::with_overrides(kind, SamplerOverrides::NONE, spp, seed)
+    }
+
+    /// The same, with another kind for the dimensions of some purposes.
+    ///
+    /// # Panics
+    /// As [`PixelSampler::new`], for every kind in use.
+    pub fn with_overrides(
+        kind: SamplerKind,
+        overrides: SamplerOverrides,
+        spp: u32,
+        seed: u64,
+    ) -> Self {
         assert!(
             (1..=1 << 16).contains(&spp),
             "spp must be in 1..=65536, got {spp}"
         );
         let strata_per_axis = spp.isqrt();
         assert!(
-            !kind.needs_square_spp() || strata_per_axis * strata_per_axis == spp,
-            "the {kind} sampler needs a perfect square spp, got {spp}"
+            !std::iter::once(kind)
+                .chain(overrides.kinds())
+                .any(SamplerKind::needs_square_spp)
+                || strata_per_axis * strata_per_axis == spp,
+            "a stratified sampler needs a perfect square spp, got {spp}"
         );
-        let strategy = match kind {
-            SamplerKind::Independent => Strategies::Independent(Independent::new(seed)),
-            SamplerKind::Stratified => {
-                Strategies::Stratified(Stratified::new(seed, spp, dimensions))
-            }
-            SamplerKind::FixedPattern => {
-                Strategies::FixedPattern(FixedPattern::new(seed, spp, dimensions))
-            }
-            SamplerKind::Sobol => Strategies::Sobol(Sobol::new(seed)),
-        };
-        let tracer_seed = derive_seed(seed, TRACER_PURPOSE);
         Self {
             kind,
-            dimensions,
+            overrides,
             spp,
-            tracer_seed,
-            tracer_rng: PixelRng::for_pixel(tracer_seed, 0, 0),
-            strategy,
-            next_index: u32::MAX,
+            strata_per_axis,
+            seed,
+            pixel: (0, 0),
+            film_rng: PixelRng::for_pixel(seed, 0, 0),
+            tracer_rng: PixelRng::for_pixel(derive_seed(seed, TRACER_PURPOSE), 0, 0),
+            index: 0,
+            next_dimension: 1,
         }
-    }
-
-    /// The strategy.
-    pub fn kind(&self) -> SamplerKind {
-        self.kind
-    }
-
-    /// The dimensions each sample carries.
-    pub fn dimensions(&self) -> Dimensions {
-        self.dimensions
     }
 
     /// Moves to pixel `(x, y)`; its samples depend on nothing else.
     pub fn start_pixel(&mut self, x: u32, y: u32) {
-        self.tracer_rng = PixelRng::for_pixel(self.tracer_seed, x, y);
-        with_strategy!(&mut self.strategy, s => s.start_pixel(x, y, self.dimensions));
-        self.next_index = 0;
+        self.pixel = (x, y);
+        self.film_rng = match self.kind {
+            SamplerKind::FixedPattern => {
+                PixelRng::for_pixel(derive_seed(self.seed, FIXED_PATTERN_PURPOSE), 0, 0)
+            }
+            _ => PixelRng::for_pixel(self.seed, x, y),
+        };
+        self.tracer_rng = PixelRng::for_pixel(derive_seed(self.seed, TRACER_PURPOSE), x, y);
+        self.index = 0;
+        self.next_dimension = 1;
     }
 
-    // ANCHOR: sample
-    /// Sample `index` of the current pixel: every requested dimension drawn,
-    /// the others at [`UNUSED_VALUE`].
-    pub fn sample(&mut self, index: u32) -> SamplePoint {
-        debug_assert_eq!(index, self.next_index, "samples must be taken in order");
+    // ANCHOR: start_sample
+    /// Starts sample `index` of the current pixel: returns its film
+    /// position inside the pixel, in `[0, 1)²` (dimension 0), and restarts
+    /// the sequence of further dimensions.
+    pub fn start_sample(&mut self, index: u32) -> Vec2 {
         debug_assert!(index < self.spp);
-        self.next_index = index + 1;
-        SamplePoint {
-            film: self.sample_2d(Dimension::Film, index),
-            light: self.sample_2d(Dimension::Light, index),
-            gloss: self.sample_2d(Dimension::Gloss, index),
-            lens: self.sample_2d(Dimension::Lens, index),
-            time: self.sample_1d(Dimension::Time, index),
+        self.index = index;
+        self.next_dimension = 1;
+        let k = self.strata_per_axis;
+        match self.kind {
+            SamplerKind::Independent => {
+                // Two statements, so x is drawn before y.
+                let x = self.film_rng.uniform();
+                Vec2::new(x, self.film_rng.uniform())
+            }
+            // The film takes its strata in index order (chapter 1).
+            SamplerKind::Stratified | SamplerKind::FixedPattern => {
+                super::stratified_2d(index, k, &mut self.film_rng)
+            }
+            SamplerKind::Sobol => sobol::sample_2d(self.dimension_key(SOBOL_PURPOSE, 0), index),
         }
     }
-    // ANCHOR_END: sample
+    // ANCHOR_END: start_sample
+
+    // ANCHOR: next_dimension
+    /// The next 2D dimension of the current sample, drawn for `purpose`.
+    pub fn next_2d(&mut self, purpose: Dimension) -> Vec2 {
+        let dimension = self.take_dimension();
+        let (index, k) = (self.index, self.strata_per_axis);
+        match self.overrides.kind(self.kind, purpose) {
+            SamplerKind::Independent => {
+                independent::sample_2d(self.dimension_key(INDEPENDENT_PURPOSE, dimension), index)
+            }
+            SamplerKind::Stratified => {
+                stratified::sample_2d(self.dimension_key(STRATIFIED_PURPOSE, dimension), index, k)
+            }
+            SamplerKind::FixedPattern => {
+                stratified::sample_2d(self.pattern_key(dimension), index, k)
+            }
+            SamplerKind::Sobol => {
+                sobol::sample_2d(self.dimension_key(SOBOL_PURPOSE, dimension), index)
+            }
+        }
+    }
+
+    /// The next 1D dimension of the current sample, drawn for `purpose`.
+    pub fn next_1d(&mut self, purpose: Dimension) -> f32 {
+        let dimension = self.take_dimension();
+        let (index, spp) = (self.index, self.spp);
+        match self.overrides.kind(self.kind, purpose) {
+            SamplerKind::Independent => {
+                independent::sample_1d(self.dimension_key(INDEPENDENT_PURPOSE, dimension), index)
+            }
+            SamplerKind::Stratified => stratified::sample_1d(
+                self.dimension_key(STRATIFIED_PURPOSE, dimension),
+                index,
+                spp,
+            ),
+            SamplerKind::FixedPattern => {
+                stratified::sample_1d(self.pattern_key(dimension), index, spp)
+            }
+            SamplerKind::Sobol => {
+                sobol::sample_1d(self.dimension_key(SOBOL_PURPOSE, dimension), index)
+            }
+        }
+    }
+    // ANCHOR_END: next_dimension
+
+    /// How many dimensions the current sample has drawn, the film included.
+    pub fn dimensions_drawn(&self) -> u32 {
+        self.next_dimension
+    }
 
     // ANCHOR: tracer_rng
     /// The current pixel's generator for whatever else the tracer draws at
@@ -347,66 +357,34 @@ impl PixelSampler {
     }
     // ANCHOR_END: tracer_rng
 
-    fn sample_2d(&mut self, dimension: Dimension, index: u32) -> Vec2 {
-        if self.dimensions.contains(dimension) {
-            with_strategy!(&mut self.strategy, s => s.sample_2d(dimension, index))
-        } else {
-            Vec2::splat(UNUSED_VALUE)
-        }
+    fn take_dimension(&mut self) -> u32 {
+        let dimension = self.next_dimension;
+        self.next_dimension += 1;
+        dimension
     }
 
-    fn sample_1d(&mut self, dimension: Dimension, index: u32) -> f32 {
-        if self.dimensions.contains(dimension) {
-            with_strategy!(&mut self.strategy, s => s.sample_1d(dimension, index))
-        } else {
-            UNUSED_VALUE
-        }
-    }
-}
-
-/// Seed purposes (see [`derive_seed`]): a family tag plus the dimension.
-const STREAM_PURPOSE: u64 = 0x100;
-const FIXED_PATTERN_PURPOSE: u64 = 0x200;
-const SOBOL_PURPOSE: u64 = 0x300;
-const TRACER_PURPOSE: u64 = 0x500;
-
-// ANCHOR: dimension_streams
-/// One generator per dimension, seeded per pixel: the random numbers of the
-/// independent and stratified strategies. The film's is the pixel's own
-/// generator, as in chapter 1.
-#[derive(Clone, Debug)]
-struct DimensionStreams {
-    /// Film, light, gloss, lens and time, in that order: the seed of each
-    /// dimension's streams, and the current pixel's stream.
-    seeds: [u64; 5],
-    streams: [PixelRng; 5],
-}
-
-impl DimensionStreams {
-    fn new(seed: u64) -> Self {
-        let seeds = Dimension::ALL.map(|dimension| match dimension {
-            Dimension::Film => seed,
-            _ => derive_seed(seed, STREAM_PURPOSE + dimension.index() as u64),
-        });
-        Self {
-            seeds,
-            streams: seeds.map(|seed| PixelRng::for_pixel(seed, 0, 0)),
-        }
+    /// The key of `dimension` in the current pixel for the family
+    /// `purpose`: everything its values depend on but the sample index.
+    fn dimension_key(&self, purpose: u64, dimension: u32) -> u64 {
+        let (x, y) = self.pixel;
+        PixelRng::for_pixel(derive_seed(self.seed, purpose + dimension as u64), x, y).next_u64()
     }
 
-    /// Seeds the streams of the requested dimensions for pixel `(x, y)`.
-    fn start_pixel(&mut self, x: u32, y: u32, dimensions: Dimensions) {
-        for dimension in Dimension::ALL {
-            if dimensions.contains(dimension) {
-                let seed = self.seeds[dimension.index()];
-                self.streams[dimension.index()] = PixelRng::for_pixel(seed, x, y);
-            }
-        }
-    }
-
-    /// The generator of `dimension`.
-    fn get(&mut self, dimension: Dimension) -> &mut PixelRng {
-        &mut self.streams[dimension.index()]
+    /// The fixed pattern's key: the stratified points of one pixel, the
+    /// same for every pixel.
+    fn pattern_key(&self, dimension: u32) -> u64 {
+        mix64(derive_seed(self.seed, FIXED_PATTERN_PURPOSE) ^ mix64(dimension as u64))
     }
 }
-// ANCHOR_END: dimension_streams
+
+/// Two uniform numbers in `[0, 1)` from the 64-bit hash of `key` and
+/// `index`, 24 bits each (so every value is an exact `f32` below 1): the
+/// jitter of sample `index` in a dimension whose key is `key`.
+fn hashed_uniforms(key: u64, index: u32) -> Vec2 {
+    let bits = mix64(key ^ mix64(index as u64 ^ 0x2545_f491_4f6c_dd1d));
+    let scale = 1.0 / (1u32 << 24) as f32;
+    Vec2::new(
+        (bits >> 40) as f32 * scale,
+        ((bits >> 16) & 0xff_ffff) as f32 * scale,
+    )
+}

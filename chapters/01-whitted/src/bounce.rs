@@ -1,0 +1,199 @@
+//! How deep a ray is in the ray tree, and how much it can still matter
+//! (chapter 1).
+//!
+//! Whitted's recursion spawns a mirror ray and a refracted ray at every
+//! glass hit, so the ray tree doubles at each level: at `max_depth` 64 it
+//! would never finish. But a ray deep in the tree carries little: its
+//! radiance reaches the pixel multiplied by the product of the weights
+//! (mirror and transmission coefficients, Fresnel factors) along its
+//! branch, the branch's *throughput*. So the tree stops in three ways
+//! ([`RayTreeLimits`]):
+//!
+//! - at the depth limit, as Whitted's did;
+//! - where a branch's throughput falls below [`MIN_THROUGHPUT`]: it could
+//!   add at most 1e-4 of the radiance its ray would see, far below the
+//!   1/255 step of an 8-bit image;
+//! - where the camera sample's budget of [`MAX_SECONDARY_RAYS`] is spent.
+//!   Throughput alone bounds the tree only if the weights at a hit add up
+//!   to at most 1; a scene whose mirror and transmission coefficients add
+//!   up to more creates energy at every glass hit, and its tree would
+//!   never finish. The budget is shared out at every fork in proportion to
+//!   the branches' weights, never first come first served, so that a deep
+//!   mirror branch cannot starve a shallow refracted one.
+//!
+//! Both cut-offs are deterministic: they add no noise and keep images
+//! identical whatever the thread count. Russian roulette (pbrt-v4, section
+//! 13.1.1) would be unbiased, but noisier, and needs energy-conserving
+//! weights to bound the tree.
+
+use common::math::Vec3A;
+
+/// The throughput below which a branch of the ray tree is not traced.
+pub const MIN_THROUGHPUT: f32 = 1e-4;
+
+/// The most reflected and refracted rays one camera sample may cast.
+pub const MAX_SECONDARY_RAYS: u32 = 1 << 16;
+
+// ANCHOR: ray_tree_limits
+/// Where the ray tree stops.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RayTreeLimits {
+    /// Maximum number of reflection/refraction bounces.
+    pub max_depth: u32,
+    /// Branches of lower throughput are not traced.
+    pub min_throughput: f32,
+    /// Reflected and refracted rays one camera sample may cast.
+    pub max_secondary_rays: u32,
+}
+// ANCHOR_END: ray_tree_limits
+
+impl RayTreeLimits {
+    /// The course's limits, with the render's depth limit.
+    pub fn new(max_depth: u32) -> Self {
+        Self {
+            max_depth,
+            min_throughput: MIN_THROUGHPUT,
+            max_secondary_rays: MAX_SECONDARY_RAYS,
+        }
+    }
+
+    /// Whitted's own: only the depth limit, for comparisons.
+    pub fn depth_only(max_depth: u32) -> Self {
+        Self {
+            max_depth,
+            min_throughput: 0.0,
+            max_secondary_rays: u32::MAX,
+        }
+    }
+}
+
+// ANCHOR: bounce
+/// A ray's place in the ray tree: its depth (0 for a camera ray), the
+/// product of the weights along its branch, and how many more rays its
+/// subtree may cast.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bounce {
+    /// Reflections and refractions between the camera and this ray.
+    pub depth: u32,
+    /// What the ray's radiance is multiplied by on its way to the pixel.
+    pub throughput: Vec3A,
+    /// Rays the subtree below this ray may still cast.
+    pub rays_left: u32,
+}
+
+impl Bounce {
+    /// A camera ray.
+    pub fn camera(limits: &RayTreeLimits) -> Bounce {
+        Bounce {
+            depth: 0,
+            throughput: Vec3A::ONE,
+            rays_left: limits.max_secondary_rays,
+        }
+    }
+
+    /// The rays one level down through lobes of the given weights, each
+    /// `None` if too deep, carrying too little, or beyond the budget; the
+    /// budget left is shared out in proportion to the weights.
+    pub fn branches<const N: usize>(
+        self,
+        weights: [Vec3A; N],
+        limits: &RayTreeLimits,
+    ) -> [Option<Bounce>; N] {
+        let worth = |weight: Vec3A| {
+            let throughput = (self.throughput * weight).max_element();
+            (weight != Vec3A::ZERO && throughput >= limits.min_throughput).then_some(throughput)
+        };
+        let mut children = [None; N];
+        if self.depth >= limits.max_depth {
+            return children;
+        }
+        // The branches worth a ray, heaviest first, as many as the budget pays.
+        let mut traced: Vec<(usize, f32)> = (0..N)
+            .filter_map(|i| worth(weights[i]).map(|t| (i, t)))
+            .collect();
+        traced.sort_by(|a, b| b.1.total_cmp(&a.1));
+        traced.truncate(self.rays_left as usize);
+        let spare = self.rays_left - traced.len() as u32;
+        let total: f64 = traced.iter().map(|&(_, t)| t as f64).sum();
+        let mut given = 0;
+        for &(i, t) in &traced {
+            // Rounded down, and never more than is left after rounding.
+            let share = ((spare as f64 * t as f64 / total) as u32).min(spare - given);
+            given += share;
+            children[i] = Some(Bounce {
+                depth: self.depth + 1,
+                throughput: self.throughput * weights[i],
+                rays_left: share,
+            });
+        }
+        // What rounding left over goes to the heaviest branch.
+        if let Some(&(heaviest, _)) = traced.first()
+            && let Some(child) = &mut children[heaviest]
+        {
+            child.rays_left += spare - given;
+        }
+        children
+    }
+}
+// ANCHOR_END: bounce
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn one(bounce: Bounce, weight: Vec3A, limits: &RayTreeLimits) -> Option<Bounce> {
+        bounce.branches([weight], limits)[0]
+    }
+
+    #[test]
+    fn branches_stop_at_the_depth_limit_and_below_the_throughput_cut_off() {
+        let limits = RayTreeLimits::new(5);
+        let glass = Vec3A::splat(0.04);
+        let first = one(Bounce::camera(&limits), glass, &limits).expect("depth 1");
+        assert_eq!(first.depth, 1);
+        let second = one(first, glass, &limits).expect("0.04² = 1.6e-3 is traced");
+        assert_eq!(second.throughput, Vec3A::splat(0.04 * 0.04));
+        assert_eq!(one(second, glass, &limits), None, "0.04³ = 6.4e-5 is not");
+        let whitted = RayTreeLimits::depth_only(5);
+        assert!(
+            one(second, glass, &whitted).is_some(),
+            "without the cut-off"
+        );
+        let mut deep = Bounce::camera(&whitted);
+        for _ in 0..5 {
+            deep = one(deep, Vec3A::ONE, &whitted).expect("above the depth limit");
+        }
+        assert_eq!(one(deep, Vec3A::ONE, &whitted), None, "max_depth");
+        let start = Bounce::camera(&whitted);
+        assert_eq!(one(start, Vec3A::ZERO, &whitted), None, "no weight");
+        // One channel above the cut-off is enough (tinted glass).
+        let red = Vec3A::new(1.0, 0.0, 0.0);
+        assert!(one(Bounce::camera(&limits), red, &limits).is_some());
+    }
+
+    #[test]
+    fn the_budget_is_shared_by_weight_and_never_exceeded() {
+        let limits = RayTreeLimits {
+            max_secondary_rays: 102,
+            ..RayTreeLimits::new(64)
+        };
+        let start = Bounce::camera(&limits);
+        let [mirror, refracted] = start.branches([Vec3A::splat(0.25), Vec3A::splat(0.75)], &limits);
+        let (mirror, refracted) = (mirror.unwrap(), refracted.unwrap());
+        // Two rays spent here; the 100 left go 25 : 75.
+        assert_eq!((mirror.rays_left, refracted.rays_left), (25, 75));
+        // With one ray left only the heavier branch is traced.
+        let last = Bounce {
+            rays_left: 1,
+            ..start
+        };
+        let [a, b] = last.branches([Vec3A::splat(0.25), Vec3A::splat(0.75)], &limits);
+        assert_eq!(a, None);
+        assert_eq!(b.map(|b| b.rays_left), Some(0));
+        let spent = Bounce {
+            rays_left: 0,
+            ..start
+        };
+        assert_eq!(one(spent, Vec3A::ONE, &limits), None);
+    }
+}
