@@ -31,8 +31,8 @@ use std::f32::consts::{FRAC_1_PI, TAU};
 /// azimuth `2π u.x` about the unit vector `axis` and polar angle
 /// `polar_angle_max · u.y` from it, with `polar_angle_max` in `(0, π]`.
 pub fn square_to_constrained_region(u: Vec2, axis: Vec3A, polar_angle_max: f32) -> Vec3A {
-    let (sin_azimuth, cos_azimuth) = (TAU * u.x).sin_cos();
-    let (sin_polar, cos_polar) = (polar_angle_max * u.y).sin_cos();
+    let (sin_azimuth, cos_azimuth) = libm::sincosf(TAU * u.x);
+    let (sin_polar, cos_polar) = libm::sincosf(polar_angle_max * u.y);
     let local = Vec3A::new(sin_polar * cos_azimuth, sin_polar * sin_azimuth, cos_polar);
     Frame::from_normal(axis).to_world(local)
 }
@@ -50,7 +50,7 @@ pub fn square_to_constrained_region_pdf(
     // The sine from the cross product keeps its digits next to the axis,
     // where the density is largest.
     let sin_polar = direction.cross(axis).length();
-    let polar = sin_polar.atan2(direction.dot(axis));
+    let polar = libm::atan2f(sin_polar, direction.dot(axis));
     // A direction sampled at the edge can come back a rounding error beyond
     // it (about 1e-7 radians from the f32 direction), and must not get a
     // zero density.
@@ -69,7 +69,7 @@ pub fn square_to_constrained_region_pdf(
 /// as a fraction of `polar_angle_max`.
 pub fn constrained_region_to_square(direction: Vec3A, axis: Vec3A, polar_angle_max: f32) -> Vec2 {
     let local = Frame::from_normal(axis).to_local(direction);
-    let polar = direction.cross(axis).length().atan2(local.z);
+    let polar = libm::atan2f(direction.cross(axis).length(), local.z);
     Vec2::new(
         azimuth_fraction(local.x, local.y),
         (polar / polar_angle_max).clamp(0.0, super::ONE_MINUS_EPSILON),

@@ -32,7 +32,8 @@ pub fn square_to_uniform_disk_concentric(u: Vec2) -> Vec2 {
     } else {
         (offset.y, FRAC_PI_2 - FRAC_PI_4 * (offset.x / offset.y))
     };
-    radius * Vec2::new(angle.cos(), angle.sin())
+    let (sin, cos) = libm::sincosf(angle);
+    radius * Vec2::new(cos, sin)
 }
 // ANCHOR_END: square_to_uniform_disk_concentric
 

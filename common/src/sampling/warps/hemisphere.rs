@@ -16,7 +16,7 @@ pub fn square_to_uniform_hemisphere(u: Vec2) -> Vec3A {
     let cos_theta = u.x;
     // (1 - c)(1 + c) rather than 1 - c², which cancels near the pole.
     let sin_theta = ((1.0 - cos_theta) * (1.0 + cos_theta)).max(0.0).sqrt();
-    let (sin_phi, cos_phi) = (TAU * u.y).sin_cos();
+    let (sin_phi, cos_phi) = libm::sincosf(TAU * u.y);
     Vec3A::new(sin_theta * cos_phi, sin_theta * sin_phi, cos_theta)
 }
 // ANCHOR_END: square_to_uniform_hemisphere
@@ -43,7 +43,7 @@ pub fn uniform_hemisphere_to_square(direction: Vec3A) -> Vec2 {
 /// The azimuth of `(x, y)` as a fraction of a turn, in `[0, 1)`: the inverse
 /// of `φ = 2π u` shared by the warps that are uniform in azimuth.
 pub(super) fn azimuth_fraction(x: f32, y: f32) -> f32 {
-    let fraction = y.atan2(x) * (0.5 * FRAC_1_PI);
+    let fraction = libm::atan2f(y, x) * (0.5 * FRAC_1_PI);
     // atan2 is in [-π, π]; a tiny negative angle plus one rounds to one.
     let wrapped = if fraction < 0.0 {
         fraction + 1.0

@@ -31,10 +31,10 @@ use std::f32::consts::{FRAC_1_PI, TAU};
 /// `cos θ = u.x^(1/(n+1))` from the axis, `φ = 2π u.y` about it.
 pub fn square_to_phong_lobe(u: Vec2, axis: Vec3A, exponent: f32) -> Vec3A {
     // u.x = 0 gives ln 0 = -∞ and so 1 - cos θ = 1: the horizon, not NaN.
-    let one_minus_cos = -(u.x.ln() / (exponent + 1.0)).exp_m1();
+    let one_minus_cos = -libm::expm1f(libm::logf(u.x) / (exponent + 1.0));
     let cos_theta = 1.0 - one_minus_cos;
     let sin_theta = (one_minus_cos * (1.0 + cos_theta)).max(0.0).sqrt();
-    let (sin_phi, cos_phi) = (TAU * u.y).sin_cos();
+    let (sin_phi, cos_phi) = libm::sincosf(TAU * u.y);
     let local = Vec3A::new(sin_theta * cos_phi, sin_theta * sin_phi, cos_theta);
     Frame::from_normal(axis).to_world(local)
 }
@@ -78,10 +78,10 @@ pub fn phong_lobe_to_square(direction: Vec3A, axis: Vec3A, exponent: f32) -> Vec
 /// `exp(power · ln_1p(-(1 - cos θ)))` uses them.
 fn cos_power(cos_theta: f32, sin_squared: f32, power: f32) -> f32 {
     if cos_theta < 0.5 {
-        cos_theta.powf(power)
+        libm::powf(cos_theta, power)
     } else {
         let one_minus_cos = sin_squared / (1.0 + cos_theta);
-        (power * (-one_minus_cos).ln_1p()).exp()
+        libm::expf(power * libm::log1pf(-one_minus_cos))
     }
 }
 

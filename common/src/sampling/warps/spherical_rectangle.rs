@@ -100,7 +100,8 @@ impl LocalRectangle {
     /// rounding: `1 + max(x²) / (z0² + y0²)`, from `xu`'s denominator
     /// `fu² - (1 - b0²) = z0² / xu²` with `fu² = 1 - b0² + z0² / xu²`.
     fn condition(&self) -> f64 {
-        1.0 + self.x0.abs().max(self.x1.abs()).powi(2) / (self.z0 * self.z0 + self.y0 * self.y0)
+        let x = self.x0.abs().max(self.x1.abs());
+        1.0 + x * x / (self.z0 * self.z0 + self.y0 * self.y0)
     }
 }
 
@@ -318,13 +319,15 @@ impl SphericalRectangle {
         } else {
             // The largest area-sampling density, at the farthest corner,
             // must be a finite f32.
-            let farthest = local
-                .x0
-                .abs()
-                .max(local.x1.abs())
-                .hypot(local.y0.abs().max(local.y1.abs()))
-                .hypot(local.z0);
-            let largest_pdf = farthest.powi(3) / (view.width * view.height * -local.z0);
+            let farthest = libm::hypot(
+                libm::hypot(
+                    local.x0.abs().max(local.x1.abs()),
+                    local.y0.abs().max(local.y1.abs()),
+                ),
+                local.z0,
+            );
+            let largest_pdf =
+                farthest * farthest * farthest / (view.width * view.height * -local.z0);
             if !(largest_pdf as f32).is_finite() {
                 return None;
             }
@@ -343,8 +346,8 @@ impl SphericalRectangle {
             rectangle: *rectangle,
             reference: reference.as_dvec3(),
             view,
-            b0: -y0 / y0.hypot(z0),
-            b1: y1 / y1.hypot(z0),
+            b0: -y0 / libm::hypot(y0, z0),
+            b1: y1 / libm::hypot(y1, z0),
             one_minus_b0_squared: z0 * z0 / (z0 * z0 + y0 * y0),
             angle_offset,
             solid_angle,
@@ -352,18 +355,6 @@ impl SphericalRectangle {
         })
     }
     // ANCHOR_END: spherical_rectangle_new
-
-    /// Like [`SphericalRectangle::new`], but also `None` if `reference` is
-    /// behind the rectangle (on the side its normal points away from),
-    /// where a one-sided light sends no light.
-    pub fn new_one_sided(reference: Vec3A, rectangle: &Rectangle) -> Option<Self> {
-        let in_front = (reference - rectangle.corner).dot(rectangle.normal) > 0.0;
-        if in_front {
-            Self::new(reference, rectangle)
-        } else {
-            None
-        }
-    }
 
     /// The solid angle the rectangle subtends, in steradians.
     pub fn solid_angle(&self) -> f32 {
@@ -434,7 +425,7 @@ impl SphericalRectangle {
                 // d² / (A cos θ) with cos θ = |z0| / d.
                 let distance = (point.as_dvec3() - self.reference).length();
                 let area = self.view.width * self.view.height;
-                (distance.powi(3) / (area * -self.view.local.z0)) as f32
+                (distance * distance * distance / (area * -self.view.local.z0)) as f32
             }
         }
     }
@@ -896,7 +887,7 @@ mod tests {
     }
 
     #[test]
-    fn points_in_the_plane_see_nothing_and_one_sided_lights_have_a_back() {
+    fn points_in_the_plane_see_nothing_and_both_sides_see_the_same_solid_angle() {
         let rectangle = Scene::flat(1.0, 1.0, Vec3A::ZERO).rectangle;
         for point in [
             Vec3A::new(0.5, 0.5, 0.0),
@@ -907,8 +898,6 @@ mod tests {
             assert_eq!(rectangle_solid_angle(point, &rectangle), 0.0);
         }
         let (front, behind) = (Vec3A::new(0.5, 0.5, 1.0), Vec3A::new(0.5, 0.5, -1.0));
-        assert!(SphericalRectangle::new_one_sided(front, &rectangle).is_some());
-        assert!(SphericalRectangle::new_one_sided(behind, &rectangle).is_none());
         let (a, b) = (
             SphericalRectangle::new(front, &rectangle).unwrap(),
             SphericalRectangle::new(behind, &rectangle).unwrap(),
