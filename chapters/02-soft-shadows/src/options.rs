@@ -1,6 +1,7 @@
 //! Chapter 2's own command-line flags.
 
 use crate::{Estimator, LightSampling, SoftShadows};
+use common::cli::Strategy;
 use common::sampling::{ShadowJitter, ShadowPattern};
 
 /// The most shadow rays per visible point and light accepted.
@@ -45,5 +46,45 @@ impl SoftShadowFlags {
             light_sampling: self.light_sampling,
             estimator,
         })
+    }
+}
+
+impl Strategy for SoftShadowFlags {
+    /// The light sampling and the estimator, as the summary line names them.
+    fn strategy(&self) -> Option<String> {
+        let estimator = match self.shadow_rays {
+            None => "one shadow ray per camera sample".to_string(),
+            Some(rays) => format!(
+                "{rays} shadow rays per point, {}",
+                self.shadow_jitter.unwrap_or_default().name()
+            ),
+        };
+        Some(format!(
+            "{} light sampling, {estimator}",
+            self.light_sampling.name()
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_flags_name_the_strategy_they_select() {
+        let default = SoftShadowFlags::default().strategy().unwrap();
+        assert_eq!(
+            default,
+            "solid_angle light sampling, one shadow ray per camera sample"
+        );
+        let seed = SoftShadowFlags {
+            light_sampling: LightSampling::Area,
+            shadow_rays: Some(16),
+            shadow_jitter: Some(ShadowJitter::ConstantJitter),
+        };
+        assert_eq!(
+            seed.strategy().unwrap(),
+            "area light sampling, 16 shadow rays per point, constant_jitter"
+        );
     }
 }

@@ -5,14 +5,16 @@
 //! texture files must load. Errors carry the span of the table they are
 //! about, which [`SceneError`] turns into a line and column.
 
+use super::checks::*;
 use super::description::*;
+use super::messages::shortened;
 use super::{CameraPose, Primitive, Scene, SceneError};
 use crate::light::{PointLight, RectangleLight};
 use crate::material::{FresnelModel, Material, MaterialId, TextureId};
 use crate::math::Vec3A;
 use crate::render::RenderSettings;
 use crate::shapes::{Plane, Rectangle, Sphere, Triangle};
-use crate::texture::{Checker, ImageTexture, Texture};
+use crate::texture::{Checker, ImageTexture, Texture, TextureCache};
 use std::collections::HashMap;
 use std::ops::Range;
 use std::path::Path;
@@ -20,9 +22,6 @@ use toml::Spanned;
 
 /// The largest Phong exponent accepted; beyond it the lobe is a mirror.
 pub const MAX_PHONG_EXPONENT: f32 = 1e7;
-
-/// A problem found in one table; the caller adds the file and place.
-type Check<T> = Result<T, String>;
 
 struct Builder<'a> {
     path: &'a Path,
@@ -46,86 +45,6 @@ impl Builder<'_> {
     }
 }
 
-fn finite(name: &str, value: f32) -> Check<f32> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(format!("`{name}` must be a finite number, got {value}"))
-    }
-}
-
-fn positive(name: &str, value: f32) -> Check<f32> {
-    finite(name, value)?;
-    if value > 0.0 {
-        Ok(value)
-    } else {
-        Err(format!("`{name}` must be positive, got {value}"))
-    }
-}
-
-fn point(name: &str, vector: Vector) -> Check<Vec3A> {
-    for component in vector.0 {
-        finite(name, component)?;
-    }
-    Ok(Vec3A::from_array(vector.0))
-}
-
-fn direction(name: &str, vector: Vector) -> Check<Vec3A> {
-    let v = point(name, vector)?;
-    let length = v.length();
-    if length == 0.0 {
-        Err(format!(
-            "`{name}` must be a non-zero vector, got {:?}",
-            vector.0
-        ))
-    } else if !length.is_finite() {
-        // Finite components can still square to infinity, and normalising
-        // such a vector gives zero.
-        Err(format!(
-            "`{name}` is too long: its length overflows f32, got {:?}",
-            vector.0
-        ))
-    } else {
-        Ok(v)
-    }
-}
-
-fn color(name: &str, value: Option<Color>) -> Check<Vec3A> {
-    let Some(Color(rgb)) = value else {
-        return Ok(Vec3A::ZERO);
-    };
-    for channel in rgb {
-        finite(name, channel)?;
-        if channel < 0.0 {
-            return Err(format!("`{name}` must not be negative, got {rgb:?}"));
-        }
-    }
-    Ok(Vec3A::from_array(rgb))
-}
-
-fn reflectance(name: &str, value: Option<Color>) -> Check<Vec3A> {
-    let rgb = color(name, value)?;
-    if rgb.max_element() > 1.0 {
-        return Err(format!(
-            "`{name}` is a reflectance and must lie in [0, 1], got {:?}",
-            rgb.to_array()
-        ));
-    }
-    Ok(rgb)
-}
-
-fn lookup<T: Copy>(kind: &str, names: &HashMap<&str, T>, name: &str) -> Check<T> {
-    names.get(name).copied().ok_or_else(|| {
-        let mut known: Vec<&str> = names.keys().copied().collect();
-        known.sort_unstable();
-        if known.is_empty() {
-            format!("unknown {kind} `{name}`: the scene defines no {kind}s")
-        } else {
-            format!("unknown {kind} `{name}`; defined: {}", known.join(", "))
-        }
-    })
-}
-
 fn camera(description: &CameraDescription) -> Check<CameraPose> {
     let eye = point("eye", description.eye)?;
     let look_at = point("look_at", description.look_at)?;
@@ -136,20 +55,24 @@ fn camera(description: &CameraDescription) -> Check<CameraPose> {
             "`fov` is the vertical field of view in degrees and must be below 180, got {fov}"
         ));
     }
-    let distance = (look_at - eye).length();
-    if distance == 0.0 {
-        return Err("`eye` and `look_at` must differ".into());
-    }
-    if !distance.is_finite() {
-        // The view direction would normalise to NaN and so would every ray.
+    if fov < MIN_FOV_DEGREES {
         return Err(format!(
-            "`eye` and `look_at` are too far apart: their distance overflows f32 \
-             (eye {:?}, look_at {:?})",
-            eye.to_array(),
-            look_at.to_array()
+            "`fov` must be at least {MIN_FOV_DEGREES} degrees, got {fov:e}: narrower views \
+             lose the pixels' directions to f32 rounding"
         ));
     }
     let forward = look_at - eye;
+    if forward == Vec3A::ZERO {
+        return Err("`eye` and `look_at` must differ".into());
+    }
+    if !forward.length_squared().is_normal() {
+        // The view direction would normalise to NaN and so would every ray.
+        return Err(format!(
+            "`eye` and `look_at` are too close: they are {:e} m apart, too little for f32 \
+             to compute the direction between them",
+            forward.abs().max_element()
+        ));
+    }
     if forward.normalize().cross(up.normalize()).length() < 1e-6 {
         return Err("`up` must not be parallel to the view direction".into());
     }
@@ -175,23 +98,31 @@ fn render_settings(description: &RenderDescription) -> Check<RenderSettings> {
     Ok(settings)
 }
 
-fn texture(description: &TextureDescription, scene_dir: &Path) -> Check<Texture> {
+fn texture(
+    description: &TextureDescription,
+    scene_dir: &Path,
+    cache: &mut TextureCache,
+) -> Check<Texture> {
     Ok(match description {
         TextureDescription::Checker {
             even,
             odd,
-            frequency,
+            frequency: f,
         } => Texture::Checker(Checker {
             // Textures give albedo, so their colours are reflectances.
             even: reflectance("even", Some(*even))?,
             odd: reflectance("odd", Some(*odd))?,
-            frequency: positive("frequency", frequency.unwrap_or(1.0))?,
+            frequency: frequency(*f)?,
         }),
-        TextureDescription::Image { path, frequency } => {
-            let frequency = positive("frequency", frequency.unwrap_or(1.0))?;
-            let image =
-                ImageTexture::load(&scene_dir.join(path), frequency).map_err(|e| e.to_string())?;
-            Texture::Image(image)
+        TextureDescription::Image { path, frequency: f } => {
+            let frequency = frequency(*f)?;
+            if path.trim().is_empty() {
+                return Err("`path` is empty; name a PNG file, relative to the scene file".into());
+            }
+            let texels = cache
+                .load(&scene_dir.join(path))
+                .map_err(|e| e.to_string())?;
+            Texture::Image(ImageTexture::new(texels, frequency))
         }
     })
 }
@@ -228,7 +159,7 @@ fn material(
         exponent,
         mirror: reflectance("mirror", description.mirror)?,
         transmission: reflectance("transmission", description.transmission)?,
-        ior: positive("ior", description.ior.unwrap_or(defaults.ior))?,
+        ior: ior(description.ior.unwrap_or(defaults.ior))?,
         fresnel,
         ambient: color("ambient", description.ambient)?,
     })
@@ -272,29 +203,21 @@ fn rectangle_light(description: &RectangleLightDescription) -> Check<RectangleLi
         return Ok(RectangleLight {
             rectangle,
             radiance: Vec3A::ZERO,
-            normal_intensity: given("intensity", intensity)?,
+            normal_intensity: light_strength("intensity", intensity, std::f32::consts::PI)?,
             area: 0.0,
         });
     }
     if description.normal.is_some() {
         return Err("`normal` is only for a zero-size light; otherwise `edge_u × edge_v` sets the emitting side".into());
     }
-    let (edge_u, edge_v) = (
-        direction("edge_u", description.edge_u)?,
-        direction("edge_v", description.edge_v)?,
-    );
-    let (axis_u, axis_v) = (edge_u.normalize(), edge_v.normalize());
-    if axis_u.dot(axis_v).abs() > 1e-4 {
-        return Err("`edge_u` and `edge_v` must be perpendicular".into());
-    }
-    // From unit edges, so that tiny edges still give a unit normal.
-    let normal = axis_u.cross(axis_v).normalize();
-    let area = edge_u.length() * edge_v.length();
-    if !(area.is_normal() && (1.0 / area).is_normal()) {
-        return Err(format!(
-            "its area {area:e} m² is out of f32's range; make the light larger or smaller, or zero-size"
-        ));
-    }
+    let (edge_u, edge_v, normal, area) = rectangle_edges(description.edge_u, description.edge_v)
+        .map_err(|message| {
+            if message.contains("area") {
+                format!("{message}, or zero-size")
+            } else {
+                message
+            }
+        })?;
     let rectangle = Rectangle {
         corner,
         edge_u,
@@ -312,7 +235,8 @@ fn rectangle_light(description: &RectangleLightDescription) -> Check<RectangleLi
         }
         (None, None) => unreachable!("checked above"),
     };
-    if !(radiance.is_finite() && normal_intensity.is_finite()) {
+    // Its power is π L A = π I.
+    if !(radiance.is_finite() && (normal_intensity * std::f32::consts::PI).is_finite()) {
         return Err("its radiance times its area overflows f32".into());
     }
     Ok(RectangleLight {
@@ -342,10 +266,11 @@ pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneE
 
     let mut texture_ids = HashMap::new();
     let mut textures = Vec::new();
+    // Several textures naming one file share one decoded copy of it.
+    let mut cache = TextureCache::default();
     for (name, description) in &file.textures {
-        let built = builder.table(&format!("[textures.{name}]"), description, |d| {
-            texture(d, scene_dir)
-        })?;
+        let what = format!("[textures.{}]", shortened(name));
+        let built = builder.table(&what, description, |d| texture(d, scene_dir, &mut cache))?;
         texture_ids.insert(name.as_str(), TextureId(textures.len() as u32));
         textures.push(built);
     }
@@ -353,9 +278,8 @@ pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneE
     let mut material_ids = HashMap::new();
     let mut materials = Vec::new();
     for (name, description) in &file.materials {
-        let built = builder.table(&format!("[materials.{name}]"), description, |d| {
-            material(d, &texture_ids)
-        })?;
+        let what = format!("[materials.{}]", shortened(name));
+        let built = builder.table(&what, description, |d| material(d, &texture_ids))?;
         material_ids.insert(name.as_str(), MaterialId(materials.len() as u32));
         materials.push(built);
     }
@@ -364,7 +288,7 @@ pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneE
     let mut spheres = Vec::new();
     for table in &file.spheres {
         spheres.push(builder.table("[[spheres]]", table, |d| {
-            let sphere = Sphere::new(point("center", d.center)?, positive("radius", d.radius)?);
+            let sphere = Sphere::new(point("center", d.center)?, length("radius", d.radius)?);
             Ok(Primitive {
                 shape: sphere,
                 material: material(&d.material)?,
@@ -387,13 +311,7 @@ pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneE
     let mut rectangles = Vec::new();
     for table in &file.rectangles {
         rectangles.push(builder.table("[[rectangles]]", table, |d| {
-            let (edge_u, edge_v) = (
-                direction("edge_u", d.edge_u)?,
-                direction("edge_v", d.edge_v)?,
-            );
-            if edge_u.normalize().dot(edge_v.normalize()).abs() > 1e-4 {
-                return Err("`edge_u` and `edge_v` must be perpendicular".into());
-            }
+            let (edge_u, edge_v, _, _) = rectangle_edges(d.edge_u, d.edge_v)?;
             let rectangle = Rectangle::new(point("corner", d.corner)?, edge_u, edge_v);
             Ok(Primitive {
                 shape: rectangle,
@@ -404,12 +322,7 @@ pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneE
     let mut triangles = Vec::new();
     for table in &file.triangles {
         triangles.push(builder.table("[[triangles]]", table, |d| {
-            let [v0, v1, v2] = [0, 1, 2].map(|i| point("vertices", d.vertices[i]));
-            let (v0, v1, v2) = (v0?, v1?, v2?);
-            let doubled_area = (v1 - v0).cross(v2 - v0).length();
-            if doubled_area.is_nan() || doubled_area <= 0.0 {
-                return Err("the `vertices` of a triangle must not be collinear".into());
-            }
+            let [v0, v1, v2] = triangle(d.vertices)?;
             Ok(Primitive {
                 shape: Triangle::new(v0, v1, v2),
                 material: material(&d.material)?,
@@ -421,7 +334,7 @@ pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneE
         point_lights.push(builder.table("[[point_lights]]", table, |d| {
             Ok(PointLight {
                 position: point("position", d.position)?,
-                intensity: color("intensity", Some(d.intensity))?,
+                intensity: light_strength("intensity", d.intensity, 4.0 * std::f32::consts::PI)?,
             })
         })?);
     }
@@ -447,5 +360,6 @@ pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneE
         point_lights,
         rectangle_lights,
         emitter_material,
+        texture_files: cache.files(),
     })
 }

@@ -6,11 +6,11 @@
 //! [`super::build`] checks the values and turns them into a [`super::Scene`].
 //! Tables are wrapped in [`Spanned`] so that errors can say where they are.
 
+pub use super::values::{Color, Vector};
+
+use super::values::{optional_real, real, three_vertices};
 use serde::Deserialize;
-use serde::de::{self, Deserializer, SeqAccess, Visitor};
 use std::collections::BTreeMap;
-use std::fmt;
-use std::marker::PhantomData;
 use toml::Spanned;
 
 /// A whole scene file.
@@ -82,6 +82,7 @@ pub struct CameraDescription {
     #[serde(default = "Vector::y")]
     pub up: Vector,
     /// Vertical field of view in degrees.
+    #[serde(deserialize_with = "real")]
     pub fov: f32,
 }
 
@@ -96,12 +97,14 @@ pub struct MaterialDescription {
     /// Phong coefficient `k_s`.
     pub specular: Option<Color>,
     /// Phong exponent `n`.
+    #[serde(default, deserialize_with = "optional_real")]
     pub exponent: Option<f32>,
     /// Mirror reflection coefficient.
     pub mirror: Option<Color>,
     /// Transmission coefficient (a tint with `fresnel = true`).
     pub transmission: Option<Color>,
     /// Index of refraction inside the surface.
+    #[serde(default, deserialize_with = "optional_real")]
     pub ior: Option<f32>,
     /// Use the exact dielectric Fresnel term instead of constant coefficients.
     pub fresnel: Option<bool>,
@@ -147,6 +150,7 @@ struct TextureKinds {
 struct CheckerFields {
     even: Color,
     odd: Color,
+    #[serde(default, deserialize_with = "optional_real")]
     frequency: Option<f32>,
 }
 
@@ -154,6 +158,7 @@ struct CheckerFields {
 #[serde(deny_unknown_fields)]
 struct ImageFields {
     path: String,
+    #[serde(default, deserialize_with = "optional_real")]
     frequency: Option<f32>,
 }
 
@@ -192,6 +197,7 @@ pub struct SphereDescription {
     /// Centre.
     pub center: Vector,
     /// Radius, positive.
+    #[serde(deserialize_with = "real")]
     pub radius: f32,
     /// Material name.
     pub material: String,
@@ -263,109 +269,4 @@ pub struct RectangleLightDescription {
     /// The emitting side of a zero-size light (both edges zero), which has
     /// no `edge_u × edge_v`; refused otherwise.
     pub normal: Option<Vector>,
-}
-
-/// A point or direction, written `[x, y, z]`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Vector(pub [f32; 3]);
-
-impl<'de> Deserialize<'de> for Vector {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        exactly_three(deserializer, "an array [x, y, z] of three numbers").map(Self)
-    }
-}
-
-/// Reads `vertices = [a, b, c]`.
-fn three_vertices<'de, D: Deserializer<'de>>(deserializer: D) -> Result<[Vector; 3], D::Error> {
-    exactly_three(deserializer, "an array of three vertices [x, y, z]")
-}
-
-/// Reads an array of exactly three elements. serde's own `[T; 3]` stops
-/// after the third element and the toml crate ignores the rest, so
-/// `[1, 2, 3, 4]` would pass silently; here it is an error that counts
-/// them.
-fn exactly_three<'de, D, T>(deserializer: D, expected: &'static str) -> Result<[T; 3], D::Error>
-where
-    D: Deserializer<'de>,
-    T: Deserialize<'de>,
-{
-    struct ThreeVisitor<T> {
-        expected: &'static str,
-        element: PhantomData<T>,
-    }
-    impl<'de, T: Deserialize<'de>> Visitor<'de> for ThreeVisitor<T> {
-        type Value = [T; 3];
-        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-            f.write_str(self.expected)
-        }
-        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<[T; 3], A::Error> {
-            let mut next = |index| {
-                seq.next_element()?
-                    .ok_or_else(|| de::Error::invalid_length(index, &self))
-            };
-            let elements = [next(0)?, next(1)?, next(2)?];
-            let mut length = 3;
-            while seq.next_element::<de::IgnoredAny>()?.is_some() {
-                length += 1;
-            }
-            if length > 3 {
-                return Err(de::Error::invalid_length(length, &self));
-            }
-            Ok(elements)
-        }
-    }
-    deserializer.deserialize_seq(ThreeVisitor {
-        expected,
-        element: PhantomData,
-    })
-}
-
-impl From<[f32; 3]> for Vector {
-    fn from(value: [f32; 3]) -> Self {
-        Self(value)
-    }
-}
-
-impl Vector {
-    fn y() -> Self {
-        Self([0.0, 1.0, 0.0])
-    }
-}
-
-/// A colour, written `[r, g, b]` or as one number for grey.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Color(pub [f32; 3]);
-
-impl<'de> Deserialize<'de> for Color {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        struct ColorVisitor;
-        impl<'de> Visitor<'de> for ColorVisitor {
-            type Value = Color;
-            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-                f.write_str("a number or an array [r, g, b] of three numbers")
-            }
-            fn visit_f64<E: de::Error>(self, v: f64) -> Result<Color, E> {
-                Ok(Color([v as f32; 3]))
-            }
-            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Color, E> {
-                Ok(Color([v as f32; 3]))
-            }
-            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Color, E> {
-                Ok(Color([v as f32; 3]))
-            }
-            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Color, A::Error> {
-                let mut rgb = [0.0; 3];
-                for (i, channel) in rgb.iter_mut().enumerate() {
-                    *channel = seq
-                        .next_element()?
-                        .ok_or_else(|| de::Error::invalid_length(i, &self))?;
-                }
-                if seq.next_element::<f32>()?.is_some() {
-                    return Err(de::Error::invalid_length(4, &self));
-                }
-                Ok(Color(rgb))
-            }
-        }
-        deserializer.deserialize_any(ColorVisitor)
-    }
 }

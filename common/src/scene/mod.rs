@@ -7,14 +7,18 @@
 //! thousands of triangles would want a BVH (pbrt-v4, section 7.3).
 
 pub mod build;
+mod checks;
 pub mod description;
 mod error;
 mod features;
+mod messages;
 #[cfg(test)]
 mod tests;
+mod values;
 
 pub use error::SceneError;
 pub use features::SceneFeature;
+pub use messages::MAX_ECHOED_CHARS;
 
 use crate::camera::Camera;
 use crate::light::{PointLight, RectangleLight};
@@ -26,7 +30,7 @@ use crate::shapes::{
     Plane, RayHit, Rectangle, Shape, ShearedRay, Sphere, SurfaceGeometry, Triangle,
 };
 use crate::texture::Texture;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The largest scene file read, in bytes.
 pub const MAX_SCENE_FILE_BYTES: u64 = 16 * 1024 * 1024;
@@ -100,6 +104,9 @@ pub struct Scene {
     /// The material of a light's surface: black, so that a ray that hits a
     /// light sees only its emission.
     pub emitter_material: MaterialId,
+    /// The image files the textures were read from, so that a render can
+    /// refuse to overwrite them.
+    pub texture_files: Vec<PathBuf>,
 }
 
 /// Which primitive is closest so far; the surface is computed only for the
@@ -137,29 +144,31 @@ fn any_hit<S: Shape>(primitives: &[Primitive<S>], ray: &Ray, t_max: f32) -> bool
 impl Scene {
     /// Reads, checks and builds the scene in the TOML file at `path`.
     pub fn load(path: &Path) -> Result<Self, SceneError> {
-        let metadata = std::fs::metadata(path).map_err(|e| {
+        let file = std::fs::File::open(path).map_err(|e| {
             SceneError::whole_file(path, format!("cannot read the scene file: {e}"))
         })?;
-        if metadata.len() > MAX_SCENE_FILE_BYTES {
-            return Err(SceneError::whole_file(
-                path,
-                format!(
-                    "the file is {} bytes; scene files are limited to {MAX_SCENE_FILE_BYTES}",
-                    metadata.len()
-                ),
-            ));
-        }
-        let source = std::fs::read_to_string(path).map_err(|e| {
-            SceneError::whole_file(path, format!("cannot read the scene file: {e}"))
-        })?;
+        let source = read_bounded(file, MAX_SCENE_FILE_BYTES)
+            .map_err(|message| SceneError::whole_file(path, message))?;
         Self::parse(&source, path)
     }
 
     /// Parses and builds a scene from TOML text; `path` names it in errors
     /// and anchors relative texture paths.
     pub fn parse(source: &str, path: &Path) -> Result<Self, SceneError> {
+        // A byte-order mark is not TOML; dropped, it no longer shifts the
+        // columns of line 1 by one.
+        let source = source.strip_prefix('\u{feff}').unwrap_or(source);
+        if let Some((offset, message)) = messages::forbidden_character(source) {
+            return Err(SceneError::at(
+                path,
+                source,
+                Some(offset..offset + 1),
+                message,
+            ));
+        }
         let file: description::SceneFile = toml::from_str(source).map_err(|e| {
-            SceneError::at(path, source, e.span(), e.message().trim_end().to_string())
+            let message = messages::rewrite(e.message().trim_end(), source, e.span());
+            SceneError::at(path, source, e.span(), message)
         })?;
         build::build(file, path, source)
     }
@@ -273,4 +282,28 @@ impl Scene {
     pub fn material(&self, id: MaterialId) -> &Material {
         &self.materials[id.0 as usize]
     }
+}
+
+/// Reads all of `reader` as UTF-8 text, refusing more than `limit` bytes.
+/// The limit bounds the read itself: `metadata()` reports 0 bytes for a
+/// pipe, `/dev/stdin` or `/dev/zero`, so checking the size first would let
+/// such a read grow until memory runs out.
+pub fn read_bounded(reader: impl std::io::Read, limit: u64) -> Result<String, String> {
+    use std::io::Read;
+    let mut bytes = Vec::new();
+    reader
+        .take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("cannot read the scene file: {e}"))?;
+    if bytes.len() as u64 > limit {
+        return Err(format!(
+            "the file is larger than {limit} bytes: scene files are limited to {limit} bytes"
+        ));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "cannot read the scene file: it is not UTF-8 text (byte {} is not valid UTF-8)",
+            e.utf8_error().valid_up_to()
+        )
+    })
 }

@@ -1,25 +1,36 @@
 //! Bitmap textures loaded from PNG files (chapter 1).
 //!
-//! 8-bit sRGB texels are decoded to linear RGB once, at load time, so the
-//! render loop only filters. Lookups repeat the image in both directions and
-//! interpolate bilinearly between texel centres. The file is read with the
-//! image crate under explicit limits, so a hostile file cannot make us
-//! allocate without bound.
+//! A file is decoded once, into 8-bit sRGB texels that every texture
+//! naming it shares ([`super::TextureCache`]); lookups decode the four
+//! texels they filter through a 256-entry table, which keeps a texture at 3
+//! bytes per texel instead of the 16 of a linear `Vec3A`. Lookups repeat
+//! the image in both directions and interpolate bilinearly between texel
+//! centres.
 
 use crate::image_io::srgb_to_linear;
 use crate::math::{Vec2, Vec3A};
 use std::fmt;
-use std::path::Path;
+use std::sync::Arc;
 
 /// The largest width or height of a texture, in texels.
 pub const MAX_TEXTURE_SIZE: u32 = 8192;
 
-/// A texture image in linear RGB.
+/// The decoded texels of one image file: 8-bit sRGB, row by row from the
+/// top, three bytes each.
+#[derive(Debug, PartialEq)]
+pub struct Texels {
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+    /// `width × height × 3` bytes of sRGB red, green and blue.
+    pub srgb: Vec<u8>,
+}
+
+/// A texture image: shared texels and how often they repeat.
 #[derive(Clone, Debug)]
 pub struct ImageTexture {
-    width: u32,
-    height: u32,
-    texels: Vec<Vec3A>,
+    texels: Arc<Texels>,
     /// Repetitions of the image per unit of texture coordinate.
     frequency: f32,
 }
@@ -34,69 +45,56 @@ impl fmt::Display for TextureLoadError {
     }
 }
 
+/// The fractional part of `value`, and 0 where `value` is not finite (a
+/// texture coordinate that overflowed), so that no lookup gives NaN.
+fn repeat(value: f32) -> f32 {
+    if value.is_finite() {
+        // Clamped: for values just below an integer, the subtraction can
+        // round up to exactly 1.
+        (value - value.floor()).min(1.0 - f32::EPSILON / 2.0)
+    } else {
+        0.0
+    }
+}
+
 impl ImageTexture {
-    /// Loads an 8-bit sRGB PNG from `path`; other formats are refused.
-    pub fn load(path: &Path, frequency: f32) -> Result<Self, TextureLoadError> {
-        let fail = |what: String| {
-            TextureLoadError(format!("cannot load texture {}: {what}", path.display()))
-        };
-        // Texels are decoded as 8-bit sRGB: a float format such as EXR would
-        // be clamped and wrongly gamma-decoded, so only PNG is accepted.
-        let mut reader = image::ImageReader::open(path).map_err(|e| fail(e.to_string()))?;
-        reader.set_format(image::ImageFormat::Png);
-        let mut limits = image::Limits::default();
-        limits.max_image_width = Some(MAX_TEXTURE_SIZE);
-        limits.max_image_height = Some(MAX_TEXTURE_SIZE);
-        limits.max_alloc = Some(512 * 1024 * 1024);
-        reader.limits(limits);
-        let decoded = reader
-            .decode()
-            .map_err(|e| fail(e.to_string()))?
-            .into_rgb8();
-        let (width, height) = decoded.dimensions();
-        if width == 0 || height == 0 {
-            return Err(fail("the image is empty".into()));
-        }
-        let texels = decoded
-            .pixels()
-            .map(|p| {
-                Vec3A::new(
-                    srgb_to_linear(p[0]),
-                    srgb_to_linear(p[1]),
-                    srgb_to_linear(p[2]),
-                )
-            })
-            .collect();
-        Ok(Self {
-            width,
-            height,
-            texels,
-            frequency,
-        })
+    /// A texture repeating `texels` `frequency` times per unit of texture
+    /// coordinate.
+    pub fn new(texels: Arc<Texels>, frequency: f32) -> Self {
+        Self { texels, frequency }
     }
 
-    /// A texture from linear texels, row by row from the top (for tests).
-    pub fn from_texels(width: u32, height: u32, texels: Vec<Vec3A>, frequency: f32) -> Self {
-        assert_eq!(texels.len(), (width * height) as usize);
-        Self {
-            width,
-            height,
-            texels,
+    /// A texture from 8-bit sRGB texels, row by row from the top (for tests).
+    pub fn from_srgb(width: u32, height: u32, srgb: Vec<u8>, frequency: f32) -> Self {
+        assert_eq!(srgb.len(), (width * height * 3) as usize);
+        Self::new(
+            Arc::new(Texels {
+                width,
+                height,
+                srgb,
+            }),
             frequency,
-        }
+        )
     }
 
     fn texel(&self, x: i64, y: i64) -> Vec3A {
-        let x = x.rem_euclid(self.width as i64) as usize;
-        let y = y.rem_euclid(self.height as i64) as usize;
-        self.texels[y * self.width as usize + x]
+        let texels = &self.texels;
+        let x = x.rem_euclid(texels.width as i64) as usize;
+        let y = y.rem_euclid(texels.height as i64) as usize;
+        let start = 3 * (y * texels.width as usize + x);
+        let rgb = &texels.srgb[start..start + 3];
+        Vec3A::new(
+            srgb_to_linear(rgb[0]),
+            srgb_to_linear(rgb[1]),
+            srgb_to_linear(rgb[2]),
+        )
     }
 
     /// The bilinearly filtered colour at `uv`; v = 0 is the image's top row.
     pub fn evaluate(&self, uv: Vec2) -> Vec3A {
         let repeated = uv * self.frequency;
-        let x = (repeated.x - repeated.x.floor()) * self.width as f32 - 0.5;
-        let y = (repeated.y - repeated.y.floor()) * self.height as f32 - 0.5;
+        let x = repeat(repeated.x) * self.texels.width as f32 - 0.5;
+        let y = repeat(repeated.y) * self.texels.height as f32 - 0.5;
         let (x0, y0) = (x.floor(), y.floor());
         let (fx, fy) = (x - x0, y - y0);
         let (x0, y0) = (x0 as i64, y0 as i64);
@@ -113,7 +111,7 @@ mod tests {
 
     #[test]
     fn texel_centres_are_exact_and_between_them_is_interpolated() {
-        let texture = ImageTexture::from_texels(2, 1, vec![Vec3A::ZERO, Vec3A::ONE], 1.0);
+        let texture = ImageTexture::from_srgb(2, 1, vec![0, 0, 0, 255, 255, 255], 1.0);
         assert_relative_eq!(texture.evaluate(Vec2::new(0.25, 0.5)), Vec3A::ZERO);
         assert_relative_eq!(texture.evaluate(Vec2::new(0.75, 0.5)), Vec3A::ONE);
         assert_relative_eq!(texture.evaluate(Vec2::new(0.5, 0.5)), Vec3A::splat(0.5));
@@ -123,8 +121,19 @@ mod tests {
     }
 
     #[test]
-    fn a_missing_file_is_a_clear_error() {
-        let error = ImageTexture::load(Path::new("no/such/texture.png"), 1.0).unwrap_err();
-        assert!(error.0.contains("no/such/texture.png"), "{error}");
+    fn coordinates_that_overflow_give_finite_colours() {
+        let texture = ImageTexture::from_srgb(2, 1, vec![0, 0, 0, 255, 255, 255], 1e6);
+        for uv in [
+            Vec2::new(1e35, -1e35),
+            Vec2::new(f32::MAX, 0.3),
+            Vec2::new(f32::INFINITY, f32::NAN),
+            Vec2::new(-0.0, -1e-30),
+        ] {
+            let colour = texture.evaluate(uv);
+            assert!(
+                colour.is_finite() && colour.max_element() <= 1.0,
+                "{uv}: {colour}"
+            );
+        }
     }
 }

@@ -3,11 +3,13 @@
 //! A texture maps a surface's uv coordinates to a linear RGB value. Scenes
 //! use textures for diffuse albedo.
 
+mod cache;
 mod checker;
 mod image_texture;
 
+pub use cache::{MAX_TEXTURE_TEXELS, TextureCache};
 pub use checker::Checker;
-pub use image_texture::{ImageTexture, TextureLoadError};
+pub use image_texture::{ImageTexture, MAX_TEXTURE_SIZE, Texels, TextureLoadError};
 
 use crate::math::{Vec2, Vec3A};
 

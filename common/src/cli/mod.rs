@@ -10,17 +10,24 @@
 //! declares them as a `clap::Args` struct and calls [`main_with_flags`],
 //! which parses them after the shared ones ([`ChapterArgs`]). Every
 //! chapter's binary refuses a scene that needs a later chapter
-//! ([`check_chapter`]).
+//! ([`check_chapter`]), and every output path is checked before the render
+//! ([`outputs`]): none may name an input, and each must be a file in a
+//! folder that exists.
 
-use crate::image_io::{ImageFormat, write_linear_image};
+pub mod outputs;
+mod summary;
+
+pub use summary::{Strategy, Summary};
+
+use crate::image_io::write_linear_image;
 use crate::render::{Progress, Render, RenderSettings};
 use crate::sampling::SamplerKind;
 use crate::scene::Scene;
 use clap::{CommandFactory, FromArgMatches, Parser};
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 /// The most worker threads accepted. Far more than any machine's cores; a
 /// much larger count only fails inside the thread library, which cannot
@@ -60,6 +67,9 @@ pub struct RenderArgs {
     /// Print no progress bar and no summary.
     #[arg(short, long)]
     pub quiet: bool,
+    /// Add the rays cast, by kind, to the summary line.
+    #[arg(long)]
+    pub stats: bool,
     /// Also write the variance of each pixel's mean, estimated from its
     /// samples, to this linear `.exr` file (for `compare --variance`).
     #[arg(long)]
@@ -102,7 +112,16 @@ pub struct Chapter {
 #[derive(Clone, Copy, Debug, Default, clap::Args)]
 pub struct NoFlags {}
 
-/// The shared flags followed by a chapter's own.
+impl Strategy for NoFlags {
+    fn strategy(&self) -> Option<String> {
+        None
+    }
+}
+
+// Not a doc comment: clap would print it at the top of `--help`, which
+// gets the chapter's own description instead (see `main_with_flags`).
+// The shared flags followed by a chapter's own.
+#[allow(missing_docs)]
 #[derive(Debug, Parser)]
 #[command(version)]
 pub struct ChapterArgs<F: clap::Args> {
@@ -127,17 +146,27 @@ pub fn main(chapter: Chapter, render: RenderFn) -> ExitCode {
 /// renders anything.
 pub fn main_with_flags<F, R>(chapter: Chapter, render: R) -> ExitCode
 where
-    F: clap::Args + Sync,
+    F: clap::Args + Strategy + Sync,
     R: Fn(&Scene, &RenderSettings, Progress, &F) -> Result<Render, String> + Sync,
 {
+    let about = format!(
+        "Render a scene file to an image with chapter {}'s ray tracer.",
+        chapter.number
+    );
     let matches = ChapterArgs::<F>::command()
         .name(chapter.binary)
+        .about(about.clone())
+        .long_about(about)
         .get_matches();
     let args = ChapterArgs::<F>::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
     let flags = &args.chapter;
-    let result = run(chapter, &args.render, |scene, settings, progress| {
-        render(scene, settings, progress, flags)
-    });
+    let strategy = flags.strategy();
+    let result = run(
+        chapter,
+        &args.render,
+        strategy.as_deref(),
+        |scene, settings, progress| render(scene, settings, progress, flags),
+    );
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
@@ -164,27 +193,25 @@ pub fn check_chapter(chapter: Chapter, scene: &Scene) -> Result<(), String> {
     }
 }
 
-/// Loads, renders and writes as `args` say, printing the summary line;
-/// `render` may refuse with a message.
-pub fn run<R>(chapter: Chapter, args: &RenderArgs, render: R) -> Result<(), String>
+/// Loads, renders and writes as `args` say, printing the summary line,
+/// which names the chapter's `strategy` if it has one; `render` may refuse
+/// with a message.
+pub fn run<R>(
+    chapter: Chapter,
+    args: &RenderArgs,
+    strategy: Option<&str>,
+    render: R,
+) -> Result<(), String>
 where
     R: FnOnce(&Scene, &RenderSettings, Progress) -> Result<Render, String> + Send,
 {
     // Check everything that can be checked before spending time rendering.
-    ImageFormat::from_path(&args.output)?;
-    check_output_folder(&args.output)?;
-    if let Some(path) = &args.variance {
-        if ImageFormat::from_path(path)? != ImageFormat::Exr {
-            return Err(format!(
-                "--variance {}: the variance image must be an .exr file",
-                path.display()
-            ));
-        }
-        check_output_folder(path)?;
-    }
+    outputs::check_outputs(&args.output, args.variance.as_deref(), &[&args.scene])?;
     let scene = Scene::load(&args.scene).map_err(|e| e.to_string())?;
     check_chapter(chapter, &scene)
         .map_err(|message| format!("{}: {message}", args.scene.display()))?;
+    let textures: Vec<&std::path::Path> = scene.texture_files.iter().map(|p| p.as_path()).collect();
+    outputs::check_outputs(&args.output, args.variance.as_deref(), &textures)?;
     let settings = args.settings(&scene)?;
     if let Some(threads) = args.threads
         && !(1..=MAX_THREADS).contains(&threads)
@@ -217,88 +244,24 @@ where
         write_linear_image(path, film.width, film.height, &film.variance)?;
     }
     if !args.quiet {
-        eprintln!(
-            "{}",
-            summary(
-                chapter.binary,
-                &settings,
-                threads,
-                elapsed,
-                &result,
-                &args.output
-            )
-        );
+        let line = Summary {
+            chapter: chapter.binary,
+            settings: &settings,
+            strategy,
+            threads,
+            elapsed,
+            render: &result,
+            output: &args.output,
+        };
+        eprintln!("{}", line.line(args.stats));
     }
     Ok(())
-}
-
-fn check_output_folder(output: &Path) -> Result<(), String> {
-    let folder = match output.parent() {
-        Some(folder) if !folder.as_os_str().is_empty() => folder,
-        _ => Path::new("."),
-    };
-    if !folder.exists() {
-        return Err(format!(
-            "cannot write {}: the folder {} does not exist",
-            output.display(),
-            folder.display()
-        ));
-    }
-    if !folder.is_dir() {
-        return Err(format!(
-            "cannot write {}: {} is a file, not a folder",
-            output.display(),
-            folder.display()
-        ));
-    }
-    // Found now rather than when the rename fails after the whole render.
-    if output.is_dir() {
-        return Err(format!(
-            "cannot write {}: it is a folder; name an image file inside it",
-            output.display()
-        ));
-    }
-    Ok(())
-}
-
-/// The one-line summary printed after a render.
-pub fn summary(
-    chapter: &str,
-    settings: &RenderSettings,
-    threads: usize,
-    elapsed: Duration,
-    render: &Render,
-    output: &Path,
-) -> String {
-    let rays = &render.rays;
-    let seconds = elapsed.as_secs_f64();
-    let threads = if threads == 1 {
-        "1 thread".to_string()
-    } else {
-        format!("{threads} threads")
-    };
-    format!(
-        "{chapter}: {}x{} at {} spp ({} sampler) on {threads} in {seconds:.3} s; rays: {} camera, \
-         {} shadow, {} reflection, {} refraction = {} ({:.2} Mrays/s); wrote {}",
-        settings.width,
-        settings.height,
-        settings.spp,
-        settings.sampler,
-        rays.camera,
-        rays.shadow,
-        rays.reflection,
-        rays.refraction,
-        rays.total(),
-        rays.total() as f64 / seconds.max(1e-9) / 1e6,
-        output.display()
-    )
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::film::Film;
-    use crate::math::Vec3A;
+    use std::path::Path;
 
     const SCENE: &str = r#"
 [render]
@@ -355,34 +318,5 @@ fov = 40.0
             .unwrap_err()
             .to_string();
         assert!(error.contains("fixed_pattern"), "{error}");
-    }
-
-    #[test]
-    fn the_summary_names_the_sampler() {
-        let settings = RenderSettings {
-            sampler: SamplerKind::FixedPattern,
-            ..RenderSettings::default()
-        };
-        let render = Render {
-            film: Film {
-                width: 1,
-                height: 1,
-                pixels: vec![Vec3A::ZERO],
-                variance: vec![Vec3A::ZERO],
-            },
-            rays: Default::default(),
-        };
-        let line = summary(
-            "whitted",
-            &settings,
-            2,
-            Duration::from_secs(1),
-            &render,
-            Path::new("out.png"),
-        );
-        assert!(
-            line.contains("at 16 spp (fixed_pattern sampler) on 2 threads"),
-            "{line}"
-        );
     }
 }

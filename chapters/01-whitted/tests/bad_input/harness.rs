@@ -1,0 +1,283 @@
+//! The harness of the bad-input tables: the real `whitted` binary is run
+//! on each [`Row`]'s scene and command line, in a fresh folder, and what it
+//! printed, returned and left behind is checked. Shared by `bad_input.rs`
+//! (the format, the file and the command line) and `bad_input_limits.rs`
+//! (the numeric and size limits, and outputs that would clobber inputs).
+#![allow(dead_code)]
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// A camera that sees the scene of [`valid!`]; appended to scenes whose
+/// rows are about something else, so that line numbers count from the
+/// row's own text.
+#[macro_export]
+macro_rules! camera {
+    () => {
+        "\n[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = 40\n"
+    };
+}
+
+/// A small scene that renders.
+#[macro_export]
+macro_rules! valid {
+    () => {
+        concat!(
+            "[materials.m]\nalbedo = 0.5\n\
+             [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"m\"\n\
+             [[point_lights]]\nposition = [0, 5, -5]\nintensity = 10\n",
+            camera!()
+        )
+    };
+}
+
+/// One run of the binary and what it must do.
+pub struct Row {
+    /// Names the row, its folder and its scene file (`NAME.toml`).
+    pub name: &'static str,
+    /// The scene file's text, or `None` to write no scene file.
+    pub scene: Option<&'static str>,
+    /// Other files to put beside the scene, with their contents.
+    pub files: &'static [(&'static str, Content)],
+    /// The command line after the program name.
+    pub args: &'static [&'static str],
+    /// The exit status expected.
+    pub code: i32,
+    /// Fragments stderr must contain.
+    pub stderr: &'static [&'static str],
+    /// For a successful run, the image file expected in the folder.
+    pub writes: Option<&'static str>,
+}
+
+/// The contents of an extra file.
+#[derive(Clone, Copy)]
+pub enum Content {
+    Bytes(&'static [u8]),
+    /// The course's texture `scenes/textures/grid.png`.
+    GridPng,
+    /// The first bytes of `grid.png`: a valid signature, then nothing.
+    TruncatedGridPng,
+    /// A PNG whose header claims 100000 x 100000 pixels.
+    HugePngHeader,
+    /// A sparse file of 17 MiB, over the scene file limit.
+    Sparse17MiB,
+    /// `x = [[[[...]]]]`, nested 100 000 deep, on one line.
+    DeepNesting,
+    /// A valid 2x2 linear OpenEXR image.
+    Exr,
+}
+
+/// Renders the scene tiny and quietly into `DIR/out.png`.
+pub const SMALL: &[&str] = &[
+    "SCENE",
+    "-o",
+    "DIR/out.png",
+    "--width",
+    "8",
+    "--height",
+    "6",
+    "--spp",
+    "1",
+    "--quiet",
+];
+
+pub const DEFAULT: Row = Row {
+    name: "",
+    scene: Some(valid!()),
+    files: &[],
+    args: SMALL,
+    code: 1,
+    stderr: &[],
+    writes: None,
+};
+
+fn grid_png() -> Vec<u8> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/textures/grid.png");
+    fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// The CRC-32 of PNG chunks (ISO 3309), bit by bit: a few bytes only.
+fn crc32(bytes: &[u8]) -> u32 {
+    let mut crc = !0u32;
+    for &byte in bytes {
+        crc ^= byte as u32;
+        for _ in 0..8 {
+            crc = if crc & 1 == 1 {
+                (crc >> 1) ^ 0xEDB8_8320
+            } else {
+                crc >> 1
+            };
+        }
+    }
+    !crc
+}
+
+/// A PNG signature and a well-formed header for a 100000 x 100000 RGB
+/// image, and no pixel data.
+fn huge_png_header() -> Vec<u8> {
+    let mut chunk = b"IHDR".to_vec();
+    chunk.extend(100_000u32.to_be_bytes());
+    chunk.extend(100_000u32.to_be_bytes());
+    chunk.extend([8, 2, 0, 0, 0]); // 8-bit RGB, deflate, no filter, no interlace
+    let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
+    png.extend(13u32.to_be_bytes());
+    png.extend(&chunk);
+    png.extend(crc32(&chunk).to_be_bytes());
+    png
+}
+
+fn write_content(path: &Path, content: Content) {
+    if let Some(parent) = path.parent() {
+        fs::create_dir_all(parent).unwrap();
+    }
+    match content {
+        Content::Bytes(bytes) => fs::write(path, bytes).unwrap(),
+        Content::GridPng => fs::write(path, grid_png()).unwrap(),
+        Content::Exr => {
+            let pixels = [common::math::Vec3A::splat(2.0); 4];
+            let bytes = common::image_io::encode_linear_image(
+                2,
+                2,
+                &pixels,
+                common::image_io::ImageFormat::Exr,
+            );
+            fs::write(path, bytes.unwrap()).unwrap()
+        }
+        Content::TruncatedGridPng => fs::write(path, &grid_png()[..60]).unwrap(),
+        Content::HugePngHeader => fs::write(path, huge_png_header()).unwrap(),
+        Content::Sparse17MiB => fs::File::create(path)
+            .and_then(|file| file.set_len(17 << 20))
+            .unwrap(),
+        Content::DeepNesting => {
+            let depth = 100_000;
+            let text = format!("x = {}{}\n", "[".repeat(depth), "]".repeat(depth));
+            fs::write(path, text).unwrap()
+        }
+    }
+}
+
+/// Every file under `folder`, as paths relative to it, sorted.
+fn files_under(folder: &Path) -> Vec<PathBuf> {
+    let mut found = Vec::new();
+    let mut pending = vec![folder.to_path_buf()];
+    while let Some(current) = pending.pop() {
+        for entry in fs::read_dir(&current).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                pending.push(path);
+            } else {
+                found.push(path.strip_prefix(folder).unwrap().to_path_buf());
+            }
+        }
+    }
+    found.sort();
+    found
+}
+
+/// Runs one row; returns what went wrong, if anything.
+pub fn check(row: &Row) -> Result<(), String> {
+    let dir = std::env::temp_dir().join(format!(
+        "whitted-bad-input-{}-{}",
+        std::process::id(),
+        row.name
+    ));
+    let _ = fs::remove_dir_all(&dir);
+    fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join(format!("{}.toml", row.name));
+    if let Some(text) = row.scene {
+        fs::write(&scene, text).unwrap();
+    }
+    for (name, content) in row.files {
+        write_content(&dir.join(name), *content);
+    }
+    let before = files_under(&dir);
+    let contents_before: Vec<Vec<u8>> = before
+        .iter()
+        .map(|f| fs::read(dir.join(f)).unwrap())
+        .collect();
+
+    let (dir_text, scene_text) = (dir.display().to_string(), scene.display().to_string());
+    let substitute = |text: &str| text.replace("SCENE", &scene_text).replace("DIR", &dir_text);
+    let output = Command::new(env!("CARGO_BIN_EXE_whitted"))
+        .args(row.args.iter().map(|arg| substitute(arg)))
+        .current_dir(&dir)
+        .output()
+        .expect("the whitted binary runs");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+
+    let mut problems = Vec::new();
+    if output.status.code() != Some(row.code) {
+        problems.push(format!(
+            "exit status {:?}, expected {}",
+            output.status.code(),
+            row.code
+        ));
+    }
+    if stderr.contains("panicked") {
+        problems.push("it panicked".into());
+    }
+    for fragment in row.stderr {
+        let fragment = substitute(fragment);
+        if !stderr.contains(&fragment) {
+            problems.push(format!("stderr lacks {fragment:?}"));
+        }
+    }
+    // Messages stay short however long the offending line is.
+    if stderr.len() > 2_000 {
+        problems.push(format!("stderr is {} bytes long", stderr.len()));
+    }
+    let mut expected_files = before.clone();
+    if let Some(image) = row.writes {
+        expected_files.push(PathBuf::from(image));
+        expected_files.sort();
+        let written = fs::read(dir.join(image)).unwrap_or_default();
+        let magic: &[u8] = if image.ends_with(".png") {
+            b"\x89PNG"
+        } else {
+            b"\x76\x2f\x31\x01"
+        };
+        if !written.starts_with(magic) {
+            problems.push(format!("{image} is not a {} file", &image[4..]));
+        }
+    }
+    let after = files_under(&dir);
+    if after != expected_files {
+        problems.push(format!(
+            "the folder holds {after:?}, expected {expected_files:?}"
+        ));
+    }
+    for (file, old) in before.iter().zip(&contents_before) {
+        if fs::read(dir.join(file)).ok().as_ref() != Some(old) {
+            problems.push(format!("{} was changed", file.display()));
+        }
+    }
+
+    let _ = fs::remove_dir_all(&dir);
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{}: {}\n  stderr: {}",
+            row.name,
+            problems.join("; "),
+            stderr.trim_end().replace('\n', "\n          ")
+        ))
+    }
+}
+
+/// Runs every row and fails with the list of rows that went wrong.
+pub fn run_rows(rows: &[Row]) {
+    let mut names: Vec<&str> = rows.iter().map(|row| row.name).collect();
+    names.sort_unstable();
+    names.dedup();
+    assert_eq!(names.len(), rows.len(), "row names must be unique");
+
+    let failures: Vec<String> = rows.iter().filter_map(|row| check(row).err()).collect();
+    assert!(
+        failures.is_empty(),
+        "{} of {} rows failed:\n{}",
+        failures.len(),
+        rows.len(),
+        failures.join("\n")
+    );
+}

@@ -1,0 +1,133 @@
+//! The line a chapter's binary prints after a render (chapter 1).
+//!
+//! By default it is short: the image, the samples and the strategy that
+//! made them, the time and the ray rate. `--stats` adds the rays cast by
+//! kind, which the book quotes to show where a chapter's time goes.
+
+use crate::render::{Render, RenderSettings};
+use std::path::Path;
+use std::time::Duration;
+
+/// A chapter's flags, describing the strategy they select, so that the
+/// summary names what actually ran without the shared code knowing any
+/// chapter's tracer.
+pub trait Strategy {
+    /// The strategy in a few words (chapter 2: "solid_angle light sampling,
+    /// one shadow ray per camera sample"), or `None` for a chapter that
+    /// offers no choice.
+    fn strategy(&self) -> Option<String>;
+}
+
+/// What the summary line reports.
+#[derive(Clone, Copy, Debug)]
+pub struct Summary<'a> {
+    /// The binary's name.
+    pub chapter: &'a str,
+    /// The settings the render used.
+    pub settings: &'a RenderSettings,
+    /// The chapter's strategy, if it has a choice of one.
+    pub strategy: Option<&'a str>,
+    /// Worker threads.
+    pub threads: usize,
+    /// Wall-clock time of the render.
+    pub elapsed: Duration,
+    /// The render, for its ray counts.
+    pub render: &'a Render,
+    /// The image written.
+    pub output: &'a Path,
+}
+
+impl Summary<'_> {
+    /// The line, with the rays by kind if `stats`.
+    pub fn line(&self, stats: bool) -> String {
+        let settings = self.settings;
+        let rays = &self.render.rays;
+        let seconds = self.elapsed.as_secs_f64();
+        let threads = if self.threads == 1 {
+            "1 thread".to_string()
+        } else {
+            format!("{} threads", self.threads)
+        };
+        let strategy = self
+            .strategy
+            .map(|text| format!("; {text}"))
+            .unwrap_or_default();
+        let breakdown = if stats {
+            format!(
+                "; rays: {} camera, {} shadow, {} reflection, {} refraction = {}",
+                rays.camera,
+                rays.shadow,
+                rays.reflection,
+                rays.refraction,
+                rays.total()
+            )
+        } else {
+            String::new()
+        };
+        format!(
+            "{}: {}x{} at {} spp ({} sampler{strategy}) on {threads} in {seconds:.3} s, \
+             {:.2} Mrays/s{breakdown}; wrote {}",
+            self.chapter,
+            settings.width,
+            settings.height,
+            settings.spp,
+            settings.sampler,
+            rays.total() as f64 / seconds.max(1e-9) / 1e6,
+            self.output.display()
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::film::Film;
+    use crate::math::Vec3A;
+    use crate::sampling::SamplerKind;
+
+    #[test]
+    fn the_summary_is_short_names_the_strategy_and_counts_rays_on_request() {
+        let settings = RenderSettings {
+            sampler: SamplerKind::FixedPattern,
+            ..RenderSettings::default()
+        };
+        let mut render = Render {
+            film: Film {
+                width: 1,
+                height: 1,
+                pixels: vec![Vec3A::ZERO],
+                variance: vec![Vec3A::ZERO],
+            },
+            rays: Default::default(),
+        };
+        render.rays.camera = 3_000_000;
+        render.rays.shadow = 1_000_000;
+        let summary = Summary {
+            chapter: "soft-shadows",
+            settings: &settings,
+            strategy: Some("area light sampling"),
+            threads: 2,
+            elapsed: Duration::from_secs(2),
+            render: &render,
+            output: Path::new("out.png"),
+        };
+        let short = summary.line(false);
+        assert_eq!(
+            short,
+            "soft-shadows: 320x240 at 16 spp (fixed_pattern sampler; area light sampling) \
+             on 2 threads in 2.000 s, 2.00 Mrays/s; wrote out.png"
+        );
+        let long = summary.line(true);
+        assert!(
+            long.contains(
+                "; rays: 3000000 camera, 1000000 shadow, 0 reflection, 0 refraction = 4000000;"
+            ),
+            "{long}"
+        );
+        let plain = Summary {
+            strategy: None,
+            ..summary
+        };
+        assert!(plain.line(false).contains("(fixed_pattern sampler) on"));
+    }
+}

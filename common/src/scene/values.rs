@@ -1,0 +1,196 @@
+//! The numbers, vectors and colours of a scene file (chapter 1).
+//!
+//! TOML numbers are 64-bit; the renderer works in `f32`. serde's own
+//! conversion rounds `1e39` to infinity and `1e-50` to zero without a word,
+//! so that a later check could only say "got inf" about a number the user
+//! never wrote. Every real number of a scene is read here instead, and one
+//! that `f32` cannot hold is refused where it is written, with its own
+//! spelling. (Infinity and NaN, which TOML spells `inf` and `nan`, pass
+//! through to the checks of [`super::build`], which name the field.)
+
+use serde::Deserialize;
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
+use std::fmt;
+use std::marker::PhantomData;
+
+/// The `f32` nearest to a TOML number, or why there is none.
+fn to_f32(value: f64) -> Result<f32, String> {
+    let single = value as f32;
+    if value.is_finite() && single.is_infinite() {
+        return Err(format!(
+            "{value:e} is too large: scene numbers are 32-bit floats, whose largest \
+             magnitude is {:e}",
+            f32::MAX
+        ));
+    }
+    if value != 0.0 && single == 0.0 {
+        return Err(format!(
+            "{value:e} is too small: it would round to 0 as a 32-bit float, whose smallest \
+             positive value is {:e}",
+            f32::from_bits(1)
+        ));
+    }
+    Ok(single)
+}
+
+/// One real number, read without a silent rounding to infinity or zero.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Real(f32);
+
+impl<'de> Deserialize<'de> for Real {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct RealVisitor;
+        impl Visitor<'_> for RealVisitor {
+            type Value = Real;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a number")
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<Real, E> {
+                to_f32(v).map(Real).map_err(E::custom)
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Real, E> {
+                Ok(Real(v as f32))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Real, E> {
+                Ok(Real(v as f32))
+            }
+        }
+        deserializer.deserialize_any(RealVisitor)
+    }
+}
+
+/// Reads a required real number (`#[serde(deserialize_with = "real")]`).
+pub fn real<'de, D: Deserializer<'de>>(deserializer: D) -> Result<f32, D::Error> {
+    Real::deserialize(deserializer).map(|Real(value)| value)
+}
+
+/// Reads an optional real number; use with `#[serde(default)]`.
+pub fn optional_real<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Option<f32>, D::Error> {
+    real(deserializer).map(Some)
+}
+
+/// A point or direction, written `[x, y, z]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Vector(pub [f32; 3]);
+
+impl<'de> Deserialize<'de> for Vector {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        exactly_three::<D, Real>(deserializer, "an array [x, y, z] of three numbers")
+            .map(|xyz| Self(xyz.map(|Real(value)| value)))
+    }
+}
+
+/// Reads `vertices = [a, b, c]`.
+pub fn three_vertices<'de, D: Deserializer<'de>>(deserializer: D) -> Result<[Vector; 3], D::Error> {
+    exactly_three(deserializer, "an array of three vertices [x, y, z]")
+}
+
+/// Reads an array of exactly three elements. serde's own `[T; 3]` stops
+/// after the third element and the toml crate ignores the rest, so
+/// `[1, 2, 3, 4]` would pass silently; here it is an error that counts
+/// them.
+fn exactly_three<'de, D, T>(deserializer: D, expected: &'static str) -> Result<[T; 3], D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    struct ThreeVisitor<T> {
+        expected: &'static str,
+        element: PhantomData<T>,
+    }
+    impl<'de, T: Deserialize<'de>> Visitor<'de> for ThreeVisitor<T> {
+        type Value = [T; 3];
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            f.write_str(self.expected)
+        }
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<[T; 3], A::Error> {
+            let mut next = |index| {
+                seq.next_element()?
+                    .ok_or_else(|| de::Error::invalid_length(index, &self))
+            };
+            let elements = [next(0)?, next(1)?, next(2)?];
+            let mut length = 3;
+            while seq.next_element::<de::IgnoredAny>()?.is_some() {
+                length += 1;
+            }
+            if length > 3 {
+                return Err(de::Error::invalid_length(length, &self));
+            }
+            Ok(elements)
+        }
+    }
+    deserializer.deserialize_seq(ThreeVisitor {
+        expected,
+        element: PhantomData,
+    })
+}
+
+impl From<[f32; 3]> for Vector {
+    fn from(value: [f32; 3]) -> Self {
+        Self(value)
+    }
+}
+
+impl Vector {
+    /// The default `up`, +y.
+    pub fn y() -> Self {
+        Self([0.0, 1.0, 0.0])
+    }
+}
+
+/// A colour, written `[r, g, b]` or as one number for grey.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Color(pub [f32; 3]);
+
+impl<'de> Deserialize<'de> for Color {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct ColorVisitor;
+        impl<'de> Visitor<'de> for ColorVisitor {
+            type Value = Color;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a number or an array [r, g, b] of three numbers")
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<Color, E> {
+                to_f32(v).map(|grey| Color([grey; 3])).map_err(E::custom)
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Color, E> {
+                Ok(Color([v as f32; 3]))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Color, E> {
+                Ok(Color([v as f32; 3]))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Color, A::Error> {
+                let mut rgb = [0.0; 3];
+                for (i, channel) in rgb.iter_mut().enumerate() {
+                    let Real(value) = seq
+                        .next_element()?
+                        .ok_or_else(|| de::Error::invalid_length(i, &self))?;
+                    *channel = value;
+                }
+                if seq.next_element::<de::IgnoredAny>()?.is_some() {
+                    return Err(de::Error::invalid_length(4, &self));
+                }
+                Ok(Color(rgb))
+            }
+        }
+        deserializer.deserialize_any(ColorVisitor)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_beyond_f32_are_refused_in_their_own_spelling() {
+        assert_eq!(to_f32(1.5), Ok(1.5));
+        assert_eq!(to_f32(-3.4e38), Ok(-3.4e38));
+        assert_eq!(to_f32(0.0), Ok(0.0));
+        // Infinity as written passes, for the field's own check to name.
+        assert_eq!(to_f32(f64::INFINITY), Ok(f32::INFINITY));
+        let large = to_f32(1e39).unwrap_err();
+        assert!(large.contains("1e39 is too large"), "{large}");
+        let small = to_f32(-1e-50).unwrap_err();
+        assert!(small.contains("-1e-50 is too small"), "{small}");
+    }
+}
