@@ -40,16 +40,17 @@ log="$(mktemp)"
 summary="$(mktemp)"
 trap 'rm -f "$log" "$summary"' EXIT
 if ! cargo run --release -q -p whitted -- scenes/whitted.toml -o "$images/whitted.png" \
-    --width 640 --height 480 --spp 16 2> "$log"; then
+    --width 640 --height 480 --spp 16 --stats 2> "$log"; then
     cat "$log" >&2
     exit 1
 fi
 # Keep only the summary line (cargo may replay compiler warnings on stderr).
 # Chapter 1's "Run it" section describes its format, e.g.
-#   whitted: 640x480 at 16 spp (stratified sampler) on 2 threads in 0.731 s; rays: ...
+#   whitted: 640x480 at 16 spp (stratified sampler) on 2 threads in 0.731 s, 39.76 Mrays/s; rays: ...
+# (the rays by kind are there because of --stats)
 # so a line that no longer matches it stops the script rather than the book
 # quoting something else.
-summary_format='^whitted: [0-9]+x[0-9]+ at [0-9]+ spp \([a-z_]+ sampler\) on [0-9]+ threads? in [0-9.]+ s; rays: '
+summary_format='^whitted: [0-9]+x[0-9]+ at [0-9]+ spp \([a-z_]+ sampler[^)]*\) on [0-9]+ threads? in [0-9.]+ s, [0-9.]+ Mrays/s; rays: '
 if ! grep -E "$summary_format" "$log" > "$summary"; then
     echo "render-figures: the whitted binary printed no summary line in the expected format:" >&2
     cat "$log" >&2
@@ -82,7 +83,7 @@ echo "rendering chapter 2 figures..."
 # The chapter's title image, keeping its summary line as for chapter 1.
 echo "  $images/soft-shadows-title.png <- soft-shadows scenes/soft-shadows.toml (with its summary)"
 if ! cargo run --release -q -p soft-shadows -- scenes/soft-shadows.toml -o "$images/soft-shadows-title.png" \
-    --width 640 --height 480 --spp 16 2> "$log"; then
+    --width 640 --height 480 --spp 16 --stats 2> "$log"; then
     cat "$log" >&2
     exit 1
 fi
