@@ -3,7 +3,7 @@
 use super::srgb::linear_to_srgb8;
 use crate::math::Vec3A;
 use std::fs;
-use std::io::Cursor;
+use std::io::{BufWriter, Cursor, Seek, Write};
 use std::path::{Path, PathBuf};
 
 /// The output formats, chosen by file extension.
@@ -34,9 +34,13 @@ impl ImageFormat {
     }
 }
 
-/// Writes `bytes` to `path` through a temporary file in the same folder and
-/// a rename, so `path` holds either its old contents or all of the new ones.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
+/// Writes `path` through `write`, which fills a temporary file in the same
+/// folder that is then renamed over `path`, so `path` holds either its old
+/// contents or all of the new ones.
+fn write_atomically_with(
+    path: &Path,
+    write: impl FnOnce(&mut BufWriter<fs::File>) -> Result<(), String>,
+) -> Result<(), String> {
     let name = path
         .file_name()
         .ok_or_else(|| format!("{} is not a file name", path.display()))?;
@@ -44,11 +48,18 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
     temporary_name.push(name);
     temporary_name.push(format!(".{}.tmp", std::process::id()));
     let temporary: PathBuf = path.with_file_name(temporary_name);
-    fs::write(&temporary, bytes).map_err(|e| {
+    let written = fs::File::create(&temporary)
+        .map_err(|e| e.to_string())
+        .and_then(|file| {
+            let mut writer = BufWriter::new(file);
+            write(&mut writer)?;
+            writer.flush().map_err(|e| e.to_string())
+        });
+    if let Err(e) = written {
         // A full disk fails part-way, leaving part of the image behind.
         let _ = fs::remove_file(&temporary);
-        format!("cannot write {}: {e}", path.display())
-    })?;
+        return Err(format!("cannot write {}: {e}", path.display()));
+    }
     fs::rename(&temporary, path).map_err(|e| {
         let _ = fs::remove_file(&temporary);
         format!(
@@ -59,6 +70,55 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
     })
 }
 
+/// Writes `bytes` to `path` through a temporary file in the same folder and
+/// a rename, so `path` holds either its old contents or all of the new ones.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    write_atomically_with(path, |writer| {
+        writer.write_all(bytes).map_err(|e| e.to_string())
+    })
+}
+
+/// Encodes a linear RGB image (row-major, top row first) in `format` into
+/// `writer`. The EXR is written straight from `pixels` by the exr crate,
+/// without the flat copy of the image that the image crate needs, so a
+/// render's largest images cost no more memory to write than they hold.
+fn encode_into<W: Write + Seek>(
+    writer: &mut W,
+    width: u32,
+    height: u32,
+    pixels: &[Vec3A],
+    format: ImageFormat,
+) -> Result<(), String> {
+    if pixels.len() as u64 != u64::from(width) * u64::from(height) {
+        return Err("pixel count does not match the size".into());
+    }
+    match format {
+        ImageFormat::Png => {
+            let data = pixels
+                .iter()
+                .flat_map(|p| p.to_array().map(linear_to_srgb8))
+                .collect();
+            let image = image::RgbImage::from_raw(width, height, data)
+                .ok_or("pixel count does not match the size")?;
+            image
+                .write_to(writer, image::ImageFormat::Png)
+                .map_err(|e| format!("cannot encode the image: {e}"))
+        }
+        ImageFormat::Exr => {
+            use exr::prelude::{Image, SpecificChannels, WritableImage};
+            let row = width as usize;
+            let channels = SpecificChannels::rgb(|position: exr::math::Vec2<usize>| {
+                let pixel = pixels[position.y() * row + position.x()];
+                (pixel.x, pixel.y, pixel.z)
+            });
+            Image::from_channels((width as usize, height as usize), channels)
+                .write()
+                .to_buffered(writer)
+                .map_err(|e| format!("cannot encode the image: {e}"))
+        }
+    }
+}
+
 /// Encodes a linear RGB image (row-major, top row first) in `format`.
 pub fn encode_linear_image(
     width: u32,
@@ -67,28 +127,12 @@ pub fn encode_linear_image(
     format: ImageFormat,
 ) -> Result<Vec<u8>, String> {
     let mut bytes = Cursor::new(Vec::new());
-    let result = match format {
-        ImageFormat::Png => {
-            let data = pixels
-                .iter()
-                .flat_map(|p| p.to_array().map(linear_to_srgb8))
-                .collect();
-            let image = image::RgbImage::from_raw(width, height, data)
-                .ok_or("pixel count does not match the size")?;
-            image.write_to(&mut bytes, image::ImageFormat::Png)
-        }
-        ImageFormat::Exr => {
-            let data = pixels.iter().flat_map(|p| p.to_array()).collect();
-            let image = image::Rgb32FImage::from_raw(width, height, data)
-                .ok_or("pixel count does not match the size")?;
-            image.write_to(&mut bytes, image::ImageFormat::OpenExr)
-        }
-    };
-    result.map_err(|e| format!("cannot encode the image: {e}"))?;
+    encode_into(&mut bytes, width, height, pixels, format)?;
     Ok(bytes.into_inner())
 }
 
-/// Writes a linear RGB image to `path` (PNG or EXR by extension), atomically.
+/// Writes a linear RGB image to `path` (PNG or EXR by extension),
+/// atomically, encoding it straight into the file.
 pub fn write_linear_image(
     path: &Path,
     width: u32,
@@ -96,7 +140,9 @@ pub fn write_linear_image(
     pixels: &[Vec3A],
 ) -> Result<(), String> {
     let format = ImageFormat::from_path(path)?;
-    write_atomically(path, &encode_linear_image(width, height, pixels, format)?)
+    write_atomically_with(path, |writer| {
+        encode_into(writer, width, height, pixels, format)
+    })
 }
 
 /// Reads a PNG (decoded from sRGB) or EXR (linear) image as linear RGB.
