@@ -140,3 +140,24 @@ fn a_texture_names_exactly_one_kind() {
         "{neither}"
     );
 }
+
+#[test]
+fn reads_are_bounded_by_the_limit_not_by_the_reported_size() {
+    // An endless reader, like /dev/zero or a pipe: the read must stop.
+    let endless = super::read_bounded(std::io::repeat(b'a'), 1000).unwrap_err();
+    assert!(endless.contains("limited to 1000 bytes"), "{endless}");
+    assert_eq!(
+        super::read_bounded(&b"x = 1"[..], 5),
+        Ok("x = 1".to_string())
+    );
+    let bytes = super::read_bounded(&[b'a', 0xff][..], 10).unwrap_err();
+    assert!(bytes.contains("byte 1 is not valid UTF-8"), "{bytes}");
+}
+
+#[test]
+fn a_byte_order_mark_does_not_shift_columns() {
+    let source = "\u{feff}x = 1\n[camera]\neye = [0, 0, 0]\nlook_at = [0, 0, -1]\nfov = 40\n";
+    let error = Scene::parse(source, Path::new("s.toml")).unwrap_err();
+    assert_eq!(error.location, Some((1, 1)), "{error}");
+    assert!(error.message.contains("unknown field `x`"), "{error}");
+}
