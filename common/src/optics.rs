@@ -14,12 +14,18 @@ pub fn reflect(d: Vec3A, n: Vec3A) -> Vec3A {
 }
 // ANCHOR_END: reflect
 
-/// `cos² θ_t = 1 − η² sin² θ_i`, arranged as `(1 − η²) + η² cos² θ_i` so
-/// that at `η = 1` it is exactly `cos² θ_i` and a grazing ray is never
-/// mistaken for total internal reflection by rounding.
+/// `cos² θ_t = 1 − η² sin² θ_i`, in f64 with `sin² θ_i = (1 − c)(1 + c)`,
+/// which is exact there for an f32 cosine `c`. So at `η = 1` it is exactly
+/// `cos² θ_i` (a grazing ray is never mistaken for total internal
+/// reflection by rounding), and `η²` cannot overflow for any positive f32
+/// `η`: at `η = 1e30` it is 1e60, and the result is only compared with
+/// zero or, when positive, at most 1. (In f32, `η²` overflows above about
+/// 1.8e19 and gave `inf − inf = NaN`.)
 fn cos2_transmitted(cos_incident: f32, eta: f32) -> f32 {
-    let eta2 = eta * eta;
-    (1.0 - eta2) + eta2 * (cos_incident * cos_incident)
+    let c = cos_incident as f64;
+    let sin2_incident = (1.0 - c) * (1.0 + c);
+    let eta = eta as f64;
+    (1.0 - eta * eta * sin2_incident) as f32
 }
 
 // ANCHOR: refract
@@ -28,12 +34,23 @@ fn cos2_transmitted(cos_incident: f32, eta: f32) -> f32 {
 /// total internal reflection.
 pub fn refract(d: Vec3A, n: Vec3A, eta: f32) -> Option<Vec3A> {
     let cos_incident = -d.dot(n);
-    let cos2_transmitted = cos2_transmitted(cos_incident, eta);
+    // The part of `d` along the surface, of length sin θ_i.
+    let tangential = d + cos_incident * n;
+    let cos2_transmitted = if cos_incident > 0.5 {
+        // Near normal incidence the cosine rounds to 1 while `d` still has
+        // a tangential part (at 0.001°), which a huge `eta` turns into
+        // total reflection: take sin² θ_i from that part itself.
+        (1.0 - (eta as f64).powi(2) * tangential.length_squared() as f64) as f32
+    } else {
+        cos2_transmitted(cos_incident, eta)
+    };
     if cos2_transmitted <= 0.0 {
         return None;
     }
     let cos_transmitted = cos2_transmitted.sqrt();
-    Some((eta * d + (eta * cos_incident - cos_transmitted) * n).normalize())
+    // `η (d + cos θ_i n)` has length `η sin θ_i ≤ 1` whenever the ray
+    // refracts, so nothing here overflows for a huge `η`.
+    Some((eta * tangential - cos_transmitted * n).normalize())
 }
 // ANCHOR_END: refract
 
@@ -49,6 +66,10 @@ pub fn fresnel_dielectric(cos_incident: f32, eta: f32) -> f32 {
     }
     let cos_t = cos2_t.sqrt();
     // With eta = n_i / n_t, multiply the textbook forms through by 1 / n_t.
+    // Each ratio lies in [-1, 1] for any positive eta and no term squares
+    // eta, so the result is in [0, 1] from eta = 1e-30 to 1e30. The only
+    // 0 / 0 (cos_i = cos_t = 0) needs eta = 1 and grazing incidence, where
+    // cos2_t is exactly 0 and total reflection was returned above.
     let parallel = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
     let perpendicular = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
     0.5 * (parallel * parallel + perpendicular * perpendicular)
@@ -103,6 +124,41 @@ mod tests {
         assert_eq!(fresnel_dielectric(-above.y, 1.5), 1.0);
         let just_below = fresnel_dielectric(-below.y, 1.5);
         assert!(just_below > 0.5 && just_below < 1.0, "got {just_below}");
+    }
+
+    /// Over thirty decades of the index, from either side, at angles from
+    /// normal to grazing: Fresnel stays in [0, 1] and refraction gives a
+    /// unit vector or total internal reflection, never a NaN. The index
+    /// is what a scene gives; the tracer passes `1 / ior` entering and
+    /// `ior` leaving, so both are tested.
+    #[test]
+    fn extreme_indices_give_finite_answers() {
+        let mut ior = 1e-30f32;
+        while ior <= 1e30 {
+            for eta in [ior, 1.0 / ior] {
+                for angle in [0.0, 1e-3, 10.0, 45.0, 80.0, 89.9, 90.0] {
+                    let d = incident_at(angle);
+                    let f = fresnel_dielectric(-d.y, eta);
+                    assert!((0.0..=1.0).contains(&f), "F({angle}°, {eta}) = {f}");
+                    if let Some(t) = refract(d, Vec3A::Y, eta) {
+                        assert!(t.is_finite(), "refract({angle}°, {eta}) = {t:?}");
+                        let length = t.length();
+                        assert!(
+                            (length - 1.0).abs() < 1e-5,
+                            "|refract({angle}°, {eta})| = {length}"
+                        );
+                        assert!(t.y < 0.0, "refract({angle}°, {eta}) = {t:?}");
+                    }
+                }
+            }
+            ior *= 10.0;
+        }
+        // A huge index still lets light through at exact normal incidence,
+        // straight on, and reflects nearly all of it: F = ((n-1)/(n+1))².
+        let straight = refract(-Vec3A::Y, Vec3A::Y, 1e30).expect("normal incidence refracts");
+        assert_relative_eq!(straight, -Vec3A::Y, epsilon = 1e-6);
+        assert_relative_eq!(fresnel_dielectric(1.0, 1e30), 1.0, epsilon = 1e-6);
+        assert_relative_eq!(fresnel_dielectric(1.0, 1e-30), 1.0, epsilon = 1e-6);
     }
 
     #[test]
