@@ -5,8 +5,10 @@
 //! direction `wi`. The factor `(n + 2) / (2π)` makes the specular lobe
 //! reflect exactly `k_s` of the light arriving along the normal, for every
 //! exponent `n` (Lafortune and Willems 1994), so a larger exponent gives a
-//! sharper highlight, not a darker one. `powf` comes from libm so that
+//! sharper highlight, not a darker one. The power comes from libm so that
 //! renders are bit-identical across platforms.
+//! `1 − cos α` is computed as `|r − v|² / 2`, which keeps sharp lobes
+//! (exponents up to 1e7) accurate; see [`phong_brdf`].
 
 use common::math::Vec3A;
 use common::optics::reflect;
@@ -28,12 +30,18 @@ pub fn phong_brdf(
         return diffuse;
     }
     let mirrored_light = reflect(-to_light, normal);
-    let cos_alpha = mirrored_light.dot(to_viewer).min(1.0);
-    // Outside the lobe's hemisphere: skip the (costly) power.
-    if cos_alpha <= 0.0 {
+    // 1 − cos α = |r − v|² / 2 for unit r and v. Taken from the dot product
+    // instead, it would carry the dot's rounding of about 1e-7, which is
+    // the whole of 1 − cos α inside a lobe of exponent 1e7 (+18% energy
+    // there, +2.4% at 1e6). Then cos^n α = exp(n ln(1 − x)), with log1p
+    // accurate for the tiny x of a sharp lobe.
+    let one_minus_cos_alpha = 0.5 * (mirrored_light - to_viewer).length_squared();
+    // Outside the lobe's hemisphere (cos α ≤ 0): skip the (costly) power.
+    if one_minus_cos_alpha >= 1.0 {
         return diffuse;
     }
-    let lobe = (exponent + 2.0) / (2.0 * PI) * libm::powf(cos_alpha, exponent);
+    let power = libm::expf(exponent * libm::log1pf(-one_minus_cos_alpha));
+    let lobe = (exponent + 2.0) / (2.0 * PI) * power;
     diffuse + specular * lobe
 }
 // ANCHOR_END: phong_brdf
@@ -44,12 +52,15 @@ mod tests {
     use approx::assert_relative_eq;
 
     /// Reflected fraction of light arriving along the normal, by midpoint
-    /// quadrature over the hemisphere of outgoing directions.
+    /// quadrature over the outgoing directions within `θ_max` of the
+    /// normal, where `θ_max` is 12 lobe widths `1 / √n` (cos^n θ is below
+    /// e^-70 beyond) or the whole hemisphere, whichever is smaller.
     fn albedo_at_normal_incidence(exponent: f32) -> f32 {
         let (steps_theta, steps_phi) = (4000, 8);
+        let theta_max = (12.0 / (exponent as f64 + 1.0).sqrt()).min(std::f64::consts::FRAC_PI_2);
         let mut total = 0.0f64;
         for i in 0..steps_theta {
-            let theta = (i as f64 + 0.5) / steps_theta as f64 * std::f64::consts::FRAC_PI_2;
+            let theta = (i as f64 + 0.5) / steps_theta as f64 * theta_max;
             for j in 0..steps_phi {
                 let phi = (j as f64 + 0.5) / steps_phi as f64 * std::f64::consts::TAU;
                 let out = Vec3A::new(
@@ -60,7 +71,7 @@ mod tests {
                 let f =
                     phong_brdf(Vec3A::ZERO, Vec3A::ONE, exponent, Vec3A::Z, Vec3A::Z, out).x as f64;
                 let solid_angle = theta.sin()
-                    * (std::f64::consts::FRAC_PI_2 / steps_theta as f64)
+                    * (theta_max / steps_theta as f64)
                     * (std::f64::consts::TAU / steps_phi as f64);
                 total += f * theta.cos() * solid_angle;
             }
@@ -70,8 +81,9 @@ mod tests {
 
     #[test]
     fn the_specular_lobe_reflects_exactly_ks_at_normal_incidence() {
-        // Analytically ∫ (n+2)/(2π) cos^(n+1) θ dω = 1 for every n.
-        for exponent in [0.0, 1.0, 10.0, 100.0, 1000.0] {
+        // Analytically ∫ (n+2)/(2π) cos^(n+1) θ dω = 1 for every n, up to
+        // the 1e7 the scene format allows.
+        for exponent in [0.0, 1.0, 10.0, 100.0, 1000.0, 1e6, 1e7] {
             assert_relative_eq!(
                 albedo_at_normal_incidence(exponent),
                 1.0,
