@@ -7,12 +7,14 @@
 use crate::math::Vec3A;
 use glam::DVec3;
 
-/// Running sums of one pixel's samples, in `f64` so that thousands of
-/// samples add up without losing the small ones.
+/// Running mean and sum of squared deviations of one pixel's samples
+/// (Welford's method, Knuth TAOCP vol. 2, §4.2.2), in `f64`: thousands of
+/// samples add up without losing the small ones, and the variance is not
+/// the difference of two large sums. Any f32 radiance squared fits in f64.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct PixelAccumulator {
-    sum: DVec3,
-    sum_of_squares: DVec3,
+    mean: DVec3,
+    squared_deviations: DVec3,
     count: u32,
 }
 
@@ -20,21 +22,39 @@ impl PixelAccumulator {
     /// Adds one sample's radiance.
     pub fn add(&mut self, radiance: Vec3A) {
         let value = DVec3::from(radiance.to_array().map(f64::from));
-        self.sum += value;
-        self.sum_of_squares += value * value;
         self.count += 1;
+        let delta = value - self.mean;
+        self.mean += delta / self.count as f64;
+        self.squared_deviations += delta * (value - self.mean);
     }
 
     /// The mean and the estimated variance of the mean (zero for one sample).
+    ///
+    /// The variance of a mean of radiances near 1e20 exceeds the largest
+    /// f32; where the mean itself is finite, the variance saturates at
+    /// `f32::MAX` instead of becoming infinite, so the variance image is
+    /// finite wherever the image is.
     pub fn finish(&self) -> (Vec3A, Vec3A) {
         let n = self.count.max(1) as f64;
-        let mean = self.sum / n;
         let variance_of_mean = if self.count > 1 {
-            ((self.sum_of_squares - self.sum * mean) / (n - 1.0)).max(DVec3::ZERO) / n
+            (self.squared_deviations / (n - 1.0)).max(DVec3::ZERO) / n
         } else {
             DVec3::ZERO
         };
-        (mean.as_vec3().into(), variance_of_mean.as_vec3().into())
+        let mean = Vec3A::from(self.mean.as_vec3());
+        let saturate = |variance: f64, mean: f32| {
+            if mean.is_finite() {
+                variance.min(f32::MAX as f64) as f32
+            } else {
+                variance as f32
+            }
+        };
+        let variance = Vec3A::new(
+            saturate(variance_of_mean.x, mean.x),
+            saturate(variance_of_mean.y, mean.y),
+            saturate(variance_of_mean.z, mean.z),
+        );
+        (mean, variance)
     }
 }
 
@@ -78,5 +98,34 @@ mod tests {
         assert_relative_eq!(mean.x, 2.5);
         // Sample variance 5/3, divided by n = 4.
         assert_relative_eq!(variance.x, 5.0 / 12.0, epsilon = 1e-6);
+    }
+
+    /// Samples near f32's largest values: the mean is finite, and the
+    /// variance of the mean (about 1e76 here) saturates instead of becoming
+    /// infinite. Radiances around 1e20 already overflowed the f32
+    /// variance before.
+    #[test]
+    fn the_variance_is_finite_wherever_the_mean_is() {
+        for scale in [1e20f32, 1e30, 1e38] {
+            let mut pixel = PixelAccumulator::default();
+            for value in [1.0, 3.0, 0.5, 3.0] {
+                pixel.add(Vec3A::splat(value * scale));
+            }
+            let (mean, variance) = pixel.finish();
+            assert!(mean.is_finite(), "mean {mean:?} at {scale}");
+            assert!(variance.is_finite(), "variance {variance:?} at {scale}");
+            assert!(variance.x > 0.0, "variance {variance:?} at {scale}");
+        }
+        // A moderate scale keeps its exact value: sample variance 5.1875 / 3,
+        // divided by n = 4, times 1e15².
+        let mut pixel = PixelAccumulator::default();
+        for value in [1.0, 3.0, 0.5, 3.0] {
+            pixel.add(Vec3A::splat(value * 1e15));
+        }
+        assert_relative_eq!(
+            pixel.finish().1.x,
+            5.1875 / 12.0 * 1e30,
+            max_relative = 1e-6
+        );
     }
 }
