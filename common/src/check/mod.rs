@@ -6,15 +6,18 @@
 //!   reviewable diff (`cargo insta review`).
 //! - [`check_against_reference`] compares a render with a stored converged
 //!   reference statistically, so that any correct implementation passes,
-//!   not only ours bit for bit.
+//!   not only ours bit for bit, using the honest per-pixel variance of
+//!   [`render_in_batches`] (batch means).
 
+mod batch_means;
 mod reference;
 mod settings;
 mod snapshot;
 
+pub use batch_means::{BATCHES, batch_seed, render_in_batches};
 pub use reference::{
-    MAX_MEAN_RELATIVE_ERROR, MIN_Z_PASS_RATE, WRITE_REFERENCES_VARIABLE, Z_THRESHOLD,
-    check_against_reference,
+    MAX_MEAN_RELATIVE_ERROR, MAX_MEAN_Z_SQUARED, MEAN_Z_SIGMAS, MIN_Z_PASS_RATE,
+    WRITE_REFERENCES_VARIABLE, Z_THRESHOLD, check_against_reference, max_mean_z,
 };
 pub use settings::{reference_test_settings, snapshot_settings};
 pub use snapshot::snapshot_text;

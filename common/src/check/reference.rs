@@ -2,9 +2,12 @@
 //!
 //! The reference is a high sample-count render stored as two linear EXR
 //! files, `NAME.exr` (the mean) and `NAME.variance.exr` (the variance of
-//! each pixel's mean). A render passes when its mean relative error is
-//! small and nearly all pixel-channels pass the z-test of
-//! [`crate::stats::z_test`]. On failure the render, the reference and a
+//! each pixel's mean). Both the render and the reference are made with
+//! [`super::render_in_batches`], so their variances are honest for any
+//! sampler. A render passes when its mean relative error is small, nearly
+//! all pixel-channels pass the z-test of [`crate::stats::z_test`], the
+//! mean signed z is near zero (no bias one way over the whole image) and
+//! the mean z² is near one (no widespread small differences). On failure the render, the reference and a
 //! false-colour difference are written next to the test output, and the
 //! message says where.
 //!
@@ -20,10 +23,30 @@ use std::path::Path;
 pub const WRITE_REFERENCES_VARIABLE: &str = "DRT_WRITE_REFERENCES";
 /// The largest mean relative error accepted.
 pub const MAX_MEAN_RELATIVE_ERROR: f64 = 0.02;
-/// The `|z|` beyond which a pixel-channel fails (two-sided p = 0.001).
-pub const Z_THRESHOLD: f64 = 3.29;
+/// The `|z|` beyond which a pixel-channel fails: two-sided p = 0.001 for
+/// Student's t with `BATCHES − 1 = 15` degrees of freedom, which is what
+/// `z` follows with a batch-means variance (3.29 for a normal).
+pub const Z_THRESHOLD: f64 = 4.07;
 /// The fraction of pixel-channels that must pass.
 pub const MIN_Z_PASS_RATE: f64 = 0.99;
+/// The largest trimmed mean `z²` accepted (see
+/// [`crate::stats::TRIMMED_FRACTION`]). With honest batch-means variances
+/// `z` is close to Student's t with 15 degrees of freedom; trimmed to its
+/// central 99% its mean square is 1.044, and over the ~5000
+/// pixel-channels of a reference test that mean has a standard error of
+/// 0.02 (variance 2.05 per channel, computed by quadrature of the t
+/// density). The limit leaves room for pixels whose samples are far from
+/// normal.
+pub const MAX_MEAN_Z_SQUARED: f64 = 1.25;
+/// How many standard errors the trimmed mean signed `z` may be from zero
+/// (two-sided p = 1e-5 for a normal mean).
+pub const MEAN_Z_SIGMAS: f64 = 4.42;
+
+/// The largest `|mean z|` accepted over `count` trimmed pixel-channels:
+/// their mean has a standard error of `√(1.044 / count)`.
+pub fn max_mean_z(count: usize) -> f64 {
+    MEAN_Z_SIGMAS * (1.044 / count.max(1) as f64).sqrt()
+}
 
 fn read(path: &Path, film_size: (u32, u32)) -> Result<Vec<crate::math::Vec3A>, String> {
     let (width, height, pixels) = read_linear_image(path).map_err(|e| {
@@ -81,12 +104,22 @@ pub fn check_against_reference(
         &reference_variance,
         Z_THRESHOLD,
     );
+    let mean_z_limit = max_mean_z(z.trimmed_count);
     let report = format!(
         "{name}: mean relative error {:.4} (limit {MAX_MEAN_RELATIVE_ERROR}), RMSE {:.5}, \
-         z-test pass rate {:.4} at |z| < {Z_THRESHOLD} (need {MIN_Z_PASS_RATE})",
-        metrics.mean_relative_error, metrics.rmse, z.pass_rate
+         z-test pass rate {:.4} at |z| < {Z_THRESHOLD} (need {MIN_Z_PASS_RATE}), \
+         trimmed mean z {:.4} (limit ±{mean_z_limit:.4}), trimmed mean z² {:.3} (limit {MAX_MEAN_Z_SQUARED})",
+        metrics.mean_relative_error,
+        metrics.rmse,
+        z.pass_rate,
+        z.trimmed_mean_z,
+        z.trimmed_mean_z_squared
     );
-    if metrics.mean_relative_error <= MAX_MEAN_RELATIVE_ERROR && z.pass_rate >= MIN_Z_PASS_RATE {
+    if metrics.mean_relative_error <= MAX_MEAN_RELATIVE_ERROR
+        && z.pass_rate >= MIN_Z_PASS_RATE
+        && z.trimmed_mean_z.abs() <= mean_z_limit
+        && z.trimmed_mean_z_squared <= MAX_MEAN_Z_SQUARED
+    {
         return Ok(report);
     }
     let folder = failures.join(name);

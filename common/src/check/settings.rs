@@ -14,14 +14,18 @@ pub fn snapshot_settings(scene: &RenderSettings) -> RenderSettings {
     }
 }
 
-/// A reference test's render (48x36, 64 spp, seed 7) and the converged
+/// A reference test's render (48x36, 256 spp, seed 7) and the converged
 /// reference it is compared with (4096 spp, an unrelated seed, so the two
-/// share no random numbers).
+/// share no random numbers). Both are rendered in
+/// [`super::BATCHES`] = 16 batches (see [`super::render_in_batches`]):
+/// 256 spp keeps 16 samples, a 4x4 stratification, in each batch, so that
+/// batching costs little of the stratified estimate's accuracy and the
+/// batch means are close to normal.
 pub fn reference_test_settings(scene: &RenderSettings) -> (RenderSettings, RenderSettings) {
     let render = RenderSettings {
         width: 48,
         height: 36,
-        spp: 64,
+        spp: 256,
         seed: 7,
         ..*scene
     };

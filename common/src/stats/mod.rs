@@ -16,4 +16,4 @@ pub use chi_square::{
 };
 pub use false_colour::false_colour_difference;
 pub use metrics::{ImageMetrics, image_metrics};
-pub use z_test::{ZTestReport, z_test};
+pub use z_test::{TRIMMED_FRACTION, ZTestReport, z_test};

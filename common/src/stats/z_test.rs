@@ -19,6 +19,17 @@ pub struct ZTestReport {
     pub threshold: f64,
     /// The pixel indices with the largest `|z|`, worst first (at most 10).
     pub worst: Vec<(usize, f64)>,
+    /// The mean of the signed `z` over the [`TRIMMED_FRACTION`] of
+    /// pixel-channels with the smallest `|z|`: near zero, within a few
+    /// `1 / √N`, unless the image is biased one way everywhere (a light
+    /// 0.5% too bright), which no single pixel shows.
+    pub trimmed_mean_z: f64,
+    /// The mean of `z²` over the same pixel-channels: near 1 when the
+    /// variances are honest; above it when many pixels differ a little (a
+    /// camera a fraction of a pixel off, a light moved a centimetre).
+    pub trimmed_mean_z_squared: f64,
+    /// The number of pixel-channels in the trimmed means.
+    pub trimmed_count: usize,
 }
 
 /// The standard deviation floor that keeps noise-free pixels (a flat
@@ -27,6 +38,13 @@ pub struct ZTestReport {
 fn sigma_floor(reference: f32) -> f64 {
     1e-5 + 1e-4 * reference.abs() as f64
 }
+
+/// The fraction of pixel-channels, those of smallest `|z|`, that the
+/// trimmed means average. Leaving out the 1% most extreme keeps a few
+/// heavy-tailed pixels (a highlight that one batch caught and the others
+/// missed) from dominating a mean of `z²`; the pass rate already bounds
+/// how many pixels may be that extreme.
+pub const TRIMMED_FRACTION: f64 = 0.99;
 
 /// Runs the test: `image` with per-pixel variance of its mean `variance`,
 /// against `reference` with variance `reference_variance`.
@@ -40,6 +58,7 @@ pub fn z_test(
     let n = image.len();
     assert!(variance.len() == n && reference.len() == n && reference_variance.len() == n);
     let mut passed = 0usize;
+    let mut signed_z: Vec<f64> = Vec::with_capacity(3 * n);
     let mut per_pixel: Vec<(usize, f64)> = Vec::with_capacity(n);
     for i in 0..n {
         let mut worst = 0.0f64;
@@ -47,7 +66,9 @@ pub fn z_test(
             let sigma2 = variance[i][c] as f64
                 + reference_variance[i][c] as f64
                 + sigma_floor(reference[i][c]).powi(2);
-            let z = (image[i][c] as f64 - reference[i][c] as f64).abs() / sigma2.sqrt();
+            let signed = (image[i][c] as f64 - reference[i][c] as f64) / sigma2.sqrt();
+            signed_z.push(signed);
+            let z = signed.abs();
             if z < threshold {
                 passed += 1;
             }
@@ -57,10 +78,15 @@ pub fn z_test(
     }
     per_pixel.sort_by(|a, b| b.1.total_cmp(&a.1));
     per_pixel.truncate(10);
+    signed_z.sort_by(|a, b| a.abs().total_cmp(&b.abs()));
+    let kept = &signed_z[..(signed_z.len() as f64 * TRIMMED_FRACTION) as usize];
     ZTestReport {
         pass_rate: passed as f64 / (3 * n).max(1) as f64,
         threshold,
         worst: per_pixel,
+        trimmed_mean_z: kept.iter().sum::<f64>() / kept.len().max(1) as f64,
+        trimmed_mean_z_squared: kept.iter().map(|z| z * z).sum::<f64>() / kept.len().max(1) as f64,
+        trimmed_count: kept.len(),
     }
 }
 
@@ -92,6 +118,22 @@ mod tests {
         let report = z_test(&noisy, &variance, &reference, &no_variance, 3.29);
         // Two-sided p = 0.001 per channel: about 0.1% fail.
         assert!(report.pass_rate > 0.997, "{report:?}");
+        // 12000 standard normals trimmed to the central 99% (|z| < 2.576):
+        // mean within 5 / √11880 = 0.046 of 0, mean square within
+        // 5 √(1.6 / 11880) = 0.058 of 1 − 2 · 2.576 φ(2.576) / 0.99 = 0.925.
+        assert!(report.trimmed_mean_z.abs() < 0.046, "{report:?}");
+        assert!(
+            (report.trimmed_mean_z_squared - 0.925).abs() < 0.058,
+            "{report:?}"
+        );
+        // A bias of a fifth of a sigma passes nearly every pixel, but not
+        // the mean z (0.2, four times its limit).
+        let slightly: Vec<Vec3A> = noisy.iter().map(|p| *p + 0.2 * sigma).collect();
+        let report = z_test(&slightly, &variance, &reference, &no_variance, 3.29);
+        assert!(
+            report.pass_rate > 0.99 && report.trimmed_mean_z > 0.15,
+            "{report:?}"
+        );
         // A bias of five sigma fails about 96% of the channels.
         let biased: Vec<Vec3A> = noisy.iter().map(|p| *p + 5.0 * sigma).collect();
         let report = z_test(&biased, &variance, &reference, &no_variance, 3.29);
