@@ -1,0 +1,81 @@
+//! Chapter 2's shadow rays where rounding decides: a rectangle light flush
+//! with the ceiling it is set in.
+
+use common::render::Progress;
+use common::scene::Scene;
+use soft_shadows::{LightSampling, SoftShadows};
+use std::path::Path;
+
+fn scene_from(text: &str) -> Scene {
+    Scene::parse(text, Path::new("inline.toml")).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A rectangle light set flush into a ceiling plane, over a floor and a
+/// sphere. Every light sample lies on the ceiling, so each shadow ray ends
+/// exactly on it; the ceiling is lit at a cosine of zero and must block
+/// nothing, so the image with the ceiling equals the image without it,
+/// pixel for pixel, for both sampling strategies. Before shadow rays
+/// stopped short of the light, rounding let the ceiling block a share of
+/// them: dark speckles and lost energy. (The camera looks down and sees
+/// neither the ceiling nor the light, whose camera-ray hits on the shared
+/// plane are another matter.)
+#[test]
+fn a_ceiling_flush_with_the_light_blocks_nothing() {
+    let text = r#"
+background = 0
+[render]
+width = 40
+height = 30
+spp = 4
+[camera]
+eye = [0.0, 1.0, -4.0]
+look_at = [0.0, 0.0, 0.0]
+fov = 40
+[materials.white]
+albedo = 0.8
+[[planes]]
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 1.0, 0.0]
+material = "white"
+[[planes]]
+point = [0.0, 2.0, 0.0]
+normal = [0.0, -1.0, 0.0]
+material = "white"
+[[spheres]]
+center = [0.5, 0.4, 0.5]
+radius = 0.4
+material = "white"
+[[rectangle_lights]]
+corner = [-0.75, 2.0, -0.5]
+edge_u = [1.5, 0.0, 0.0]
+edge_v = [0.0, 0.0, 1.0]
+radiance = 5
+"#;
+    let with_ceiling = scene_from(text);
+    let mut without_ceiling = with_ceiling.clone();
+    without_ceiling.planes.truncate(1);
+    let settings = with_ceiling.settings;
+    for light_sampling in LightSampling::ALL {
+        let tracer = SoftShadows {
+            light_sampling,
+            ..SoftShadows::default()
+        };
+        let a = whitted::render_with(&tracer, &with_ceiling, &settings, Progress::Quiet).film;
+        let b = whitted::render_with(&tracer, &without_ceiling, &settings, Progress::Quiet).film;
+        let lit = b.pixels.iter().filter(|p| p.x > 0.01).count();
+        assert!(
+            lit > 300,
+            "{light_sampling:?}: the light must reach the floor: {lit} lit pixels"
+        );
+        let speckles = a
+            .pixels
+            .iter()
+            .zip(&b.pixels)
+            .filter(|(pa, pb)| (**pa - **pb).abs().max_element() > 1e-6 * pb.max_element())
+            .count();
+        assert_eq!(
+            speckles, 0,
+            "{light_sampling:?}: pixels darkened by the ceiling"
+        );
+    }
+}
