@@ -211,11 +211,21 @@ fn hard_cases() {
             assert!(exact > 0.0);
             let values = estimates(&light, strategy, reference, normal, 77 + index as u64);
             if strategy == LightSampling::Area && area_sampling_cannot(index) {
-                // Finite (checked in `estimates`), and not biased high.
+                // Finite (checked in `estimates`), not biased high, and at
+                // least half of what the part of the light the samples do
+                // resolve gives (see `resolved_irradiance`): an estimator
+                // that returned zero, or lost the light's far parts, would
+                // fail. (Measured at these seeds: the means are 85 and 857
+                // times that bound, the exact values 617 times.)
                 let (mean, standard_error) = mean_and_standard_error(&values);
                 assert!(
                     mean <= exact + z * standard_error,
-                    "{strategy:?}, case {index}"
+                    "{strategy:?}, case {index}: {mean:e} above {exact:e}"
+                );
+                let resolved = resolved_irradiance(&light, reference, normal);
+                assert!(
+                    resolved > 0.0 && mean >= 0.5 * resolved,
+                    "{strategy:?}, case {index}: {mean:e} below half of {resolved:e}"
                 );
                 continue;
             }
@@ -246,6 +256,37 @@ fn a_tiny_light_matches_the_small_source_formula() {
 /// skewed variance: the reason for solid-angle sampling.
 fn area_sampling_cannot(case: usize) -> bool {
     matches!(case, 1 | 2)
+}
+
+/// The irradiance from the light without a square patch around the foot
+/// of the perpendicular from `reference`, 20 sample spacings `√(A / N)`
+/// wide. Outside it the integrand varies slowly on the scale of the
+/// samples (its relative standard error from `SAMPLES` uniform samples is
+/// about 1 / (patch radius in spacings) = 10%), so their mean is at least
+/// this, less noise, plus whatever the few samples inside the patch add.
+fn resolved_irradiance(light: &RectangleLight, reference: Vec3A, normal: Vec3A) -> f64 {
+    let rectangle = light.rectangle;
+    let side = 20.0 * (light.area / SAMPLES as f32).sqrt();
+    let (low, high) = (
+        rectangle.corner,
+        rectangle.corner + rectangle.edge_u + rectangle.edge_v,
+    );
+    let clamp = |value: f32, a: f32, b: f32| value.clamp(a.min(b), a.max(b));
+    let (x0, x1) = (
+        clamp(reference.x - side / 2.0, low.x, high.x),
+        clamp(reference.x + side / 2.0, low.x, high.x),
+    );
+    let (z0, z1) = (
+        clamp(reference.z - side / 2.0, low.z, high.z),
+        clamp(reference.z + side / 2.0, low.z, high.z),
+    );
+    let patch = self::light(
+        Vec3A::new(x0, rectangle.corner.y, z0),
+        Vec3A::new(x1 - x0, 0.0, 0.0),
+        Vec3A::new(0.0, 0.0, z1 - z0),
+        light.radiance.x,
+    );
+    lambert_irradiance(light, reference, normal) - lambert_irradiance(&patch, reference, normal)
 }
 
 /// `n · (−reference)` for the hard cases' normal.

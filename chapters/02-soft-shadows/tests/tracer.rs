@@ -26,14 +26,20 @@ fn scene_file(name: &str) -> Scene {
     Scene::load(&path).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// A white diffuse floor (albedo 1, so radiance = E / π) under a light.
-fn floor_under(light: &str) -> Scene {
+/// A white diffuse floor (albedo 1, so radiance = E / π) lit by the
+/// light tables `lights` (TOML).
+fn floor_lit_by(lights: &str) -> Scene {
     scene_from(&format!(
         "[camera]\neye = [0, 1, -5]\nlook_at = [0, 0, 0]\nfov = 40\n\
          [materials.white]\nalbedo = 1\n\
          [[planes]]\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\nmaterial = \"white\"\n\
-         [[rectangle_lights]]\n{light}\n"
+         {lights}\n"
     ))
+}
+
+/// The floor under one rectangle light, whose fields are `light`.
+fn floor_under(light: &str) -> Scene {
+    floor_lit_by(&format!("[[rectangle_lights]]\n{light}"))
 }
 
 /// `direct_light` at the floor point below `(x, z)`, seen from just above (below the lights).
@@ -93,15 +99,17 @@ fn a_zero_size_light_is_a_cosine_weighted_point_light() {
     let mut rng = PixelRng::for_pixel(0, 0, 0);
     for (x, z) in [(0.0, 0.0), (2.0, -1.0), (-3.0, 0.5), (5.0, 5.0)] {
         let to_point = (Vec3A::new(x, 0.0, z) - Vec3A::new(0.3, 2.0, 0.1)).normalize();
-        let point_light = floor_under(
-            "corner = [9, 9, 9]\nedge_u = [0, 0, 0]\nedge_v = [0, 0, 0]\nnormal = [0, 1, 0]\nintensity = 0",
+        // Chapter 1's point light, of the intensity the zero-size light
+        // sends towards this point (`{:?}` prints an f32 that parses back
+        // to the same f32).
+        let intensity = 7.0 * to_point.dot(normal).max(0.0);
+        let point_light = floor_lit_by(&format!(
+            "[[point_lights]]\nposition = [0.3, 2, 0.1]\nintensity = {intensity:?}"
+        ));
+        assert_eq!(
+            point_light.point_lights[0].intensity,
+            Vec3A::splat(intensity)
         );
-        let mut point_light = point_light;
-        point_light.rectangle_lights.clear();
-        point_light.point_lights.push(common::light::PointLight {
-            position: Vec3A::new(0.3, 2.0, 0.1),
-            intensity: Vec3A::splat(7.0 * to_point.dot(normal).max(0.0)),
-        });
         let ours = direct_light_at(
             &SoftShadows::default(),
             &zero_size,
@@ -154,13 +162,22 @@ fn every_estimator_converges_to_the_closed_form() {
     let scene =
         floor_under("corner = [-1, 2, -0.5]\nedge_u = [2, 0, 0]\nedge_v = [0, 0, 1]\nradiance = 3");
     let light = scene.rectangle_lights[0];
+    // Each estimator with its tolerance. The constant jitter's estimate is
+    // the same at every call: a fixed 16-point quadrature, accurate here to
+    // about 1%, so it gets 3%; the others average 4096 fresh samples.
     let estimators = [
-        Estimator::CameraSample,
-        Estimator::ShadowRays(ShadowPattern::new(ShadowJitter::RandomJitter, 4, 1)),
-        Estimator::ShadowRays(ShadowPattern::new(ShadowJitter::ConstantJitter, 4, 1)),
+        (Estimator::CameraSample, 0.01),
+        (
+            Estimator::ShadowRays(ShadowPattern::new(ShadowJitter::RandomJitter, 4, 1)),
+            0.01,
+        ),
+        (
+            Estimator::ShadowRays(ShadowPattern::new(ShadowJitter::ConstantJitter, 4, 1)),
+            0.03,
+        ),
     ];
     for light_sampling in LightSampling::ALL {
-        for estimator in estimators.clone() {
+        for (estimator, limit) in estimators.clone() {
             let tracer = SoftShadows {
                 light_sampling,
                 estimator: estimator.clone(),
@@ -180,14 +197,6 @@ fn every_estimator_converges_to_the_closed_form() {
                     sum += direct_light_at(&tracer, &scene, x, z, u, &mut rng).x as f64;
                 }
                 let mean = sum / (k * k) as f64;
-                // The constant jitter's estimate is the same at every call:
-                // a fixed 16-point quadrature, accurate here to about 1%.
-                let limit = if matches!(&estimator, Estimator::ShadowRays(p) if *p == ShadowPattern::new(ShadowJitter::ConstantJitter, 4, 1))
-                {
-                    0.03
-                } else {
-                    0.01
-                };
                 assert!(
                     (mean / exact - 1.0).abs() < limit,
                     "{light_sampling:?} {estimator:?} at ({x}, {z}): {mean} vs {exact}"
