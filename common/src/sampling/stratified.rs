@@ -162,4 +162,57 @@ mod tests {
             assert!(seen.iter().all(|&count| count == 1), "n = {n}: {seen:?}");
         }
     }
+
+    /// The smallest f32 in stratum `stratum` of `strata`, found by walking
+    /// ulps from a nearby value (independent of `keep_in_stratum`).
+    fn smallest_in(stratum: u32, strata: u32) -> f32 {
+        let n = strata as f64;
+        let mut x = (stratum as f64 / n) as f32;
+        while x > 0.0 && x as f64 * n >= stratum as f64 {
+            x = x.next_down();
+        }
+        while (x as f64 * n) < stratum as f64 {
+            x = x.next_up();
+        }
+        x
+    }
+
+    /// The largest f32 in stratum `stratum` of `strata`, likewise.
+    fn largest_in(stratum: u32, strata: u32) -> f32 {
+        let n = strata as f64;
+        let mut x = ((stratum + 1) as f64 / n) as f32;
+        while (x as f64 * n) < (stratum + 1) as f64 {
+            x = x.next_up();
+        }
+        while x as f64 * n >= (stratum + 1) as f64 {
+            x = x.next_down();
+        }
+        x
+    }
+
+    /// The rare branch: a point outside its stratum is moved exactly onto
+    /// the stratum's nearest representable end, the smallest f32 inside
+    /// for a point below and the largest for a point above, with strata
+    /// whose edges are exact in f32 (powers of two) and whose edges are
+    /// not.
+    #[test]
+    fn spilled_points_land_exactly_on_the_stratum_ends() {
+        for strata in [3u32, 7, 10, 256, 1000, 65_535, 65_536] {
+            for stratum in [0, 1, strata / 2, strata - 1] {
+                let (low, high) = (smallest_in(stratum, strata), largest_in(stratum, strata));
+                assert_eq!(
+                    keep_in_stratum(-1.0, stratum, strata),
+                    low,
+                    "{stratum} of {strata}"
+                );
+                assert_eq!(keep_in_stratum(low.next_down(), stratum, strata), low);
+                assert_eq!(
+                    keep_in_stratum(2.0, stratum, strata),
+                    high,
+                    "{stratum} of {strata}"
+                );
+                assert_eq!(keep_in_stratum(high.next_up(), stratum, strata), high);
+            }
+        }
+    }
 }

@@ -118,4 +118,59 @@ mod tests {
         assert_no_self_hit(&square, &geometry, geometry.normal);
         assert_no_self_hit(&square, &geometry, -geometry.normal);
     }
+
+    /// Tilted rectangles where each term of the error bound dominates in
+    /// turn: one 3e4 from the origin with edges of a few units (the
+    /// corner's term), one at the origin with edges of 1e3 (the edges'
+    /// terms). The bound holds (each hit point lies within it of the true
+    /// plane, measured in f64), it is tight (under 64 ulps of the largest
+    /// coordinate involved), and rays spawned from it never hit the
+    /// rectangle again.
+    #[test]
+    fn the_error_bound_holds_whichever_term_dominates() {
+        let tilt = |edge_u: Vec3A, length: f32| {
+            edge_u.cross(Vec3A::new(0.2, -1.0, 0.7)).normalize() * length
+        };
+        let far_u = Vec3A::new(3.0, 1.0, 0.5);
+        let near_u = Vec3A::new(900.0, 300.0, 150.0);
+        for (corner, edge_u, edge_v) in [
+            (Vec3A::new(1.0e4, 2.0e4, -3.0e4), far_u, tilt(far_u, 2.5)),
+            (Vec3A::new(0.01, -0.02, 0.03), near_u, tilt(near_u, 800.0)),
+        ] {
+            let rectangle = Rectangle::new(corner, edge_u, edge_v);
+            let n = rectangle.normal.as_dvec3();
+            let scale = corner
+                .abs()
+                .max_element()
+                .max((edge_u.abs() + edge_v.abs()).max_element());
+            for i in 0..8 {
+                for j in 0..8 {
+                    let target =
+                        corner + (i as f32 + 0.5) / 8.0 * edge_u + (j as f32 + 0.37) / 8.0 * edge_v;
+                    let origin = target + Vec3A::new(-7.0, 11.0, 5.0) * (scale / 1e3);
+                    let ray = Ray::new(origin, (target - origin).normalize());
+                    let hit = rectangle.intersect(&ray, f32::INFINITY).expect("hits");
+                    let geometry = rectangle.surface(&ray, hit);
+                    let distance = (geometry.point.as_dvec3() - corner.as_dvec3()).dot(n).abs();
+                    let bound = n.abs().dot(geometry.error.as_dvec3());
+                    assert!(
+                        distance <= bound,
+                        "off the plane by {distance}, bound {bound}"
+                    );
+                    let ulp = scale as f64 * f32::EPSILON as f64;
+                    assert!(
+                        geometry.error.max_element() as f64 <= 64.0 * ulp,
+                        "{:?}",
+                        geometry.error
+                    );
+                    let side = if ray.direction.dot(rectangle.normal) < 0.0 {
+                        1.0
+                    } else {
+                        -1.0
+                    };
+                    assert_no_self_hit(&rectangle, &geometry, side * rectangle.normal);
+                }
+            }
+        }
+    }
 }

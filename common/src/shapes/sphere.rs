@@ -204,4 +204,20 @@ mod tests {
         assert_relative_eq!(side.y, 0.5, epsilon = 1e-4);
         assert_relative_eq!(side.x, 0.75, epsilon = 1e-4);
     }
+
+    /// A ray starting exactly on the sphere: pointing out, the root at
+    /// `t = 0` is the surface it leaves and is no hit; pointing in, the hit
+    /// is the far side at `t = 2r`, not the start. (So `t > 0` must not be
+    /// `t ≥ 0`, in either place.)
+    #[test]
+    fn a_ray_starting_on_the_sphere_does_not_hit_its_start() {
+        let sphere = Sphere::new(Vec3A::ZERO, 1.0);
+        let out = Ray::new(Vec3A::X, Vec3A::X);
+        assert_eq!(sphere.intersect(&out, f32::INFINITY), None);
+        let inwards = Ray::new(-Vec3A::X, Vec3A::X);
+        let hit = sphere
+            .intersect(&inwards, f32::INFINITY)
+            .expect("the far side");
+        assert_eq!(hit.t, 2.0);
+    }
 }

@@ -216,4 +216,77 @@ mod tests {
         }
     }
     // ANCHOR_END: watertight_test
+
+    /// A ray starting exactly on the triangle, in either direction, does
+    /// not hit it at `t = 0` (`t > 0` is not `t ≥ 0`, for either sign of
+    /// the determinant).
+    #[test]
+    fn a_ray_starting_on_the_triangle_does_not_hit_its_start() {
+        let triangle = Triangle::new(Vec3A::ZERO, Vec3A::X, Vec3A::Y);
+        for direction in [Vec3A::Z, -Vec3A::Z] {
+            let ray = Ray::new(Vec3A::new(0.25, 0.25, 0.0), direction);
+            assert_eq!(
+                triangle.intersect(&ray, f32::INFINITY),
+                None,
+                "{direction:?}"
+            );
+        }
+    }
+
+    /// A ray through the exact midpoint of each edge hits, from the front
+    /// and from the back: on an edge one edge function is zero and the
+    /// others share a sign, negative from the back. Rejecting that case
+    /// would open a crack between two triangles sharing the edge.
+    #[test]
+    fn edges_are_hit_from_both_sides() {
+        let triangle = Triangle::new(
+            Vec3A::ZERO,
+            Vec3A::new(2.0, 0.0, 0.0),
+            Vec3A::new(0.0, 2.0, 0.0),
+        );
+        for midpoint in [
+            Vec3A::new(1.0, 0.0, 0.0),
+            Vec3A::new(1.0, 1.0, 0.0),
+            Vec3A::new(0.0, 1.0, 0.0),
+        ] {
+            for side in [1.0f32, -1.0] {
+                let ray = Ray::new(
+                    midpoint + Vec3A::new(0.0, 0.0, side),
+                    Vec3A::new(0.0, 0.0, -side),
+                );
+                let hit = triangle.intersect(&ray, f32::INFINITY);
+                assert_eq!(
+                    hit.map(|h| h.t),
+                    Some(1.0),
+                    "through {midpoint:?} from z = {side}"
+                );
+            }
+        }
+    }
+
+    /// `ShearedRay::new` picks the direction's largest axis as z, swaps x
+    /// and y when that component is negative (keeping the winding), and
+    /// shears the other two onto it.
+    #[test]
+    fn the_sheared_ray_maps_the_direction_onto_plus_z() {
+        let direction = Vec3A::new(0.3, -0.9, 0.2).normalize();
+        let sheared = ShearedRay::new(&Ray::new(Vec3A::ONE, direction));
+        let d = direction.to_array();
+        assert_eq!(
+            sheared.axes,
+            [0, 2, 1],
+            "z = y (largest), and x, y swapped since d.y < 0"
+        );
+        let [kx, ky, kz] = sheared.axes;
+        assert_eq!(sheared.shear, [d[kx] / d[kz], d[ky] / d[kz], 1.0 / d[kz]]);
+        // The sheared direction is (0, 0, 1): d[kx] − shear_x d[kz] = 0, …
+        assert!((d[kx] - sheared.shear[0] * d[kz]).abs() < 1e-7);
+        assert!((d[ky] - sheared.shear[1] * d[kz]).abs() < 1e-7);
+        assert!((sheared.shear[2] * d[kz] - 1.0).abs() < 1e-7);
+        let positive = ShearedRay::new(&Ray::new(
+            Vec3A::ZERO,
+            Vec3A::new(0.1, 0.2, 0.9).normalize(),
+        ));
+        assert_eq!(positive.axes, [0, 1, 2]);
+    }
 }
