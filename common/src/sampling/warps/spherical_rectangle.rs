@@ -895,6 +895,43 @@ mod tests {
         );
     }
 
+    /// `SphericalRectangle::new`'s precomputed terms against pbrt-v4's own
+    /// definitions from unit edge-plane normals `n_i = v_i × v_(i+1)`:
+    /// `b0 = n0.z`, `b1 = n2.z`, `1 − b0²`, and the angle offset
+    /// `g2 + g3 = ∠(−n2, n3) + ∠(−n3, n0)`, for views from inside the
+    /// light's footprint, beside it, and far off, from both sides.
+    #[test]
+    fn the_precomputed_terms_match_pbrts_definitions() {
+        for reference in [
+            Vec3A::new(-0.3, 0.4, 0.8),
+            Vec3A::new(0.5, 1.0, 0.05),
+            Vec3A::new(3.0, -2.0, 1.5),
+            Vec3A::new(0.2, 0.3, -0.7),
+        ] {
+            let sampler = Scene::flat(1.0, 2.0, reference).sampler();
+            let local = sampler.view.local;
+            let corners = [
+                DVec3::new(local.x0, local.y0, local.z0),
+                DVec3::new(local.x1, local.y0, local.z0),
+                DVec3::new(local.x1, local.y1, local.z0),
+                DVec3::new(local.x0, local.y1, local.z0),
+            ];
+            let n: Vec<DVec3> = (0..4)
+                .map(|i| corners[i].cross(corners[(i + 1) % 4]).normalize())
+                .collect();
+            let close = |a: f64, b: f64| (a - b).abs() < 1e-9;
+            assert!(close(sampler.b0, n[0].z), "b0 at {reference:?}");
+            assert!(close(sampler.b1, n[2].z), "b1 at {reference:?}");
+            assert!(close(sampler.one_minus_b0_squared, 1.0 - n[0].z * n[0].z));
+            let offset = angle_between(-n[2], n[3]) + angle_between(-n[3], n[0]);
+            assert!(
+                close(sampler.angle_offset, offset),
+                "offset at {reference:?}"
+            );
+            assert_eq!(sampler.reference, reference.as_dvec3());
+        }
+    }
+
     #[test]
     fn points_in_the_plane_see_nothing_and_one_sided_lights_have_a_back() {
         let rectangle = Scene::flat(1.0, 1.0, Vec3A::ZERO).rectangle;
