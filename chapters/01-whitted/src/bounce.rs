@@ -11,8 +11,9 @@
 //!
 //! - at the depth limit, as Whitted's did;
 //! - where a branch's throughput falls below [`MIN_THROUGHPUT`]: it could
-//!   add at most 1e-4 of the radiance its ray would see, far below the
-//!   1/255 step of an 8-bit image;
+//!   add at most 1e-5 of the radiance its ray would see. (At 1e-4 the bias
+//!   was already visible to the reference test's z-test with Sobol samples
+//!   at 256 spp, below the bright highlights of `scenes/whitted.toml`.)
 //! - where the camera sample's budget of [`MAX_SECONDARY_RAYS`] is spent.
 //!   Throughput alone bounds the tree only if the weights at a hit add up
 //!   to at most 1; a scene whose mirror and transmission coefficients add
@@ -29,7 +30,7 @@
 use common::math::Vec3A;
 
 /// The throughput below which a branch of the ray tree is not traced.
-pub const MIN_THROUGHPUT: f32 = 1e-4;
+pub const MIN_THROUGHPUT: f32 = 1e-5;
 
 /// The most reflected and refracted rays one camera sample may cast.
 pub const MAX_SECONDARY_RAYS: u32 = 1 << 16;
@@ -153,12 +154,10 @@ mod tests {
         assert_eq!(first.depth, 1);
         let second = one(first, glass, &limits).expect("0.04² = 1.6e-3 is traced");
         assert_eq!(second.throughput, Vec3A::splat(0.04 * 0.04));
-        assert_eq!(one(second, glass, &limits), None, "0.04³ = 6.4e-5 is not");
+        let third = one(second, glass, &limits).expect("0.04³ = 6.4e-5 is traced");
+        assert_eq!(one(third, glass, &limits), None, "0.04⁴ = 2.6e-6 is not");
         let whitted = RayTreeLimits::depth_only(5);
-        assert!(
-            one(second, glass, &whitted).is_some(),
-            "without the cut-off"
-        );
+        assert!(one(third, glass, &whitted).is_some(), "without the cut-off");
         let mut deep = Bounce::camera(&whitted);
         for _ in 0..5 {
             deep = one(deep, Vec3A::ONE, &whitted).expect("above the depth limit");

@@ -166,8 +166,8 @@ fn the_deepest_ray_tree_finishes_and_its_cut_off_changes_nothing_visible() {
     );
     let rays = |render: &common::render::Render| render.rays.reflection + render.rays.refraction;
     assert!(
-        rays(&pruned) * 4 < rays(&unpruned),
-        "the cut-off should save most rays: {} against {}",
+        rays(&pruned) * 2 < rays(&unpruned),
+        "the cut-off should save more than half the rays: {} against {}",
         rays(&pruned),
         rays(&unpruned)
     );
@@ -178,7 +178,7 @@ fn the_deepest_ray_tree_finishes_and_its_cut_off_changes_nothing_visible() {
         .zip(&unpruned.film.pixels)
         .map(|(a, b)| (*a - *b).abs().max_element())
         .fold(0.0f32, f32::max);
-    // The cut-off drops branches of throughput below 1e-4 seeing at most
+    // The cut-off drops branches of throughput below 1e-5 seeing at most
     // the point light's reflections and the sky: far below one 8-bit step.
     assert!(largest_difference < 1e-3, "{largest_difference}");
 }
