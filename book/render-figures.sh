@@ -93,7 +93,21 @@ if ! grep -E "${summary_format/whitted/soft-shadows}" "$log" > "$summary" || [[ 
 fi
 cp "$summary" book/src/generated/soft-shadows-summary.txt
 
-# The seed's two comparison images (commands from the scene's header).
+# The showcase, the README's first command, at the scene's own settings; its
+# summary line is included by chapter 2's "Run it" section.
+echo "  $images/showcase.png <- soft-shadows scenes/showcase.toml (with its summary)"
+if ! cargo run --release -q -p soft-shadows -- scenes/showcase.toml -o "$images/showcase.png" 2> "$log"; then
+    cat "$log" >&2
+    exit 1
+fi
+if ! grep -E "${summary_format/whitted/soft-shadows}" "$log" > "$summary" || [[ "$(wc -l < "$summary")" -ne 1 ]]; then
+    echo "render-figures: the soft-shadows binary printed no single summary line for the showcase:" >&2
+    cat "$log" >&2
+    exit 1
+fi
+cp "$summary" book/src/generated/showcase-summary.txt
+
+# The 2005 project's two comparison images (commands from the scene's header).
 render soft-shadows scenes/soft-shadows-seed.toml "$images/soft-shadows-seed-random_jitter.png" \
     --light-sampling area --shadow-rays 16 --shadow-jitter random_jitter
 render soft-shadows scenes/soft-shadows-seed.toml "$images/soft-shadows-seed-constant_jitter.png" \
