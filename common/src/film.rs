@@ -72,6 +72,17 @@ pub struct Film {
 }
 
 impl Film {
+    /// A black image of zero variance.
+    pub fn black(width: u32, height: u32) -> Self {
+        let pixels = vec![Vec3A::ZERO; width as usize * height as usize];
+        Self {
+            width,
+            height,
+            variance: pixels.clone(),
+            pixels,
+        }
+    }
+
     /// The pixel at column `x`, row `y`.
     pub fn pixel(&self, x: u32, y: u32) -> Vec3A {
         self.pixels[(y * self.width + x) as usize]

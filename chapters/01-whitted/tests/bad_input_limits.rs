@@ -190,6 +190,22 @@ fn read_and_output_rows() -> Vec<Row> {
             ..DEFAULT
         },
         Row {
+            name: "variance_needs_whole_batches",
+            args: &[
+                "SCENE",
+                "-o",
+                "DIR/a.exr",
+                "--variance",
+                "DIR/v.exr",
+                "--spp",
+                "4",
+            ],
+            stderr: &[
+                "--variance renders 16 independently seeded batches, so spp must be a multiple of 16, got 4",
+            ],
+            ..DEFAULT
+        },
+        Row {
             name: "variance_is_the_scene",
             args: &["SCENE", "-o", "DIR/a.exr", "--variance", "SCENE"],
             stderr: &["--variance SCENE names SCENE, an input"],

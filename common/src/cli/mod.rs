@@ -19,8 +19,10 @@ mod summary;
 
 pub use summary::{Strategy, Summary};
 
+use crate::check::{BATCHES, render_in_batches};
+use crate::film::Film;
 use crate::image_io::write_linear_image;
-use crate::render::{Progress, Render, RenderSettings};
+use crate::render::{Progress, RayCounts, Render, RenderSettings};
 use crate::sampling::SamplerKind;
 use crate::scene::Scene;
 use clap::{CommandFactory, FromArgMatches, Parser};
@@ -70,8 +72,10 @@ pub struct RenderArgs {
     /// Add the rays cast, by kind, to the summary line.
     #[arg(long)]
     pub stats: bool,
-    /// Also write the variance of each pixel's mean, estimated from its
-    /// samples, to this linear `.exr` file (for `compare --variance`).
+    /// Also write the variance of each pixel's mean to this linear `.exr`
+    /// file (for `compare --variance`); the image is then rendered as 16
+    /// independently seeded batches of spp/16 samples, whose spread gives a
+    /// variance that is honest for every sampler.
     #[arg(long)]
     pub variance: Option<PathBuf>,
 }
@@ -204,7 +208,7 @@ pub fn run<R>(
     render: R,
 ) -> Result<(), String>
 where
-    R: FnOnce(&Scene, &RenderSettings, Progress) -> Result<Render, String> + Send,
+    R: Fn(&Scene, &RenderSettings, Progress) -> Result<Render, String> + Sync,
 {
     // Check everything that can be checked before spending time rendering.
     outputs::check_outputs(&args.output, args.variance.as_deref(), &[&args.scene])?;
@@ -214,6 +218,9 @@ where
     let textures: Vec<&std::path::Path> = scene.texture_files.iter().map(|p| p.as_path()).collect();
     outputs::check_outputs(&args.output, args.variance.as_deref(), &textures)?;
     let settings = args.settings(&scene)?;
+    if args.variance.is_some() {
+        check_batches(&settings)?;
+    }
     if let Some(threads) = args.threads
         && !(1..=MAX_THREADS).contains(&threads)
     {
@@ -236,7 +243,10 @@ where
     };
 
     let start = Instant::now();
-    let result = pool.install(|| render(&scene, &settings, progress))?;
+    let result = pool.install(|| match args.variance {
+        None => render(&scene, &settings, progress),
+        Some(_) => render_batched(&scene, &settings, &render),
+    })?;
     let elapsed = start.elapsed();
 
     let film = &result.film;
@@ -319,5 +329,56 @@ fov = 40.0
             .unwrap_err()
             .to_string();
         assert!(error.contains("fixed_pattern"), "{error}");
+    }
+}
+
+/// With `--variance`, the render is [`BATCHES`] batches: each must be a
+/// valid render of `spp / BATCHES` samples.
+fn check_batches(settings: &RenderSettings) -> Result<(), String> {
+    let batch = RenderSettings {
+        spp: settings.spp / BATCHES,
+        ..*settings
+    };
+    if settings.spp % BATCHES != 0 {
+        return Err(format!(
+            "--variance renders {BATCHES} independently seeded batches, so spp must be a \
+             multiple of {BATCHES}, got {}",
+            settings.spp
+        ));
+    }
+    batch.check().map_err(|message| {
+        format!(
+            "--variance renders {BATCHES} batches of spp/{BATCHES} = {} samples each: {message}",
+            batch.spp
+        )
+    })
+}
+
+/// The render as [`BATCHES`] independently seeded batches, with the
+/// batch-means variance (`common::check::batch_means`) and every batch's
+/// rays.
+fn render_batched<R>(scene: &Scene, settings: &RenderSettings, render: &R) -> Result<Render, String>
+where
+    R: Fn(&Scene, &RenderSettings, Progress) -> Result<Render, String>,
+{
+    let mut rays = RayCounts::default();
+    let mut refused = None;
+    let film = render_in_batches(settings, BATCHES, |batch| {
+        match render(scene, batch, Progress::Quiet) {
+            Ok(render) => {
+                rays += render.rays;
+                render.film
+            }
+            Err(message) => {
+                // The chapter refused its flags: no batch renders, and the
+                // message is returned below.
+                refused.get_or_insert(message);
+                Film::black(batch.width, batch.height)
+            }
+        }
+    });
+    match refused {
+        Some(message) => Err(message),
+        None => Ok(Render { film, rays }),
     }
 }
