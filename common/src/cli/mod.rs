@@ -16,13 +16,12 @@
 
 pub mod outputs;
 mod summary;
+mod variance;
 
 pub use summary::{Strategy, Summary};
 
-use crate::check::{BATCHES, render_in_batches};
-use crate::film::Film;
 use crate::image_io::write_linear_image;
-use crate::render::{Progress, RayCounts, Render, RenderSettings};
+use crate::render::{Progress, Render, RenderSettings};
 use crate::sampling::SamplerKind;
 use crate::scene::Scene;
 use clap::{CommandFactory, FromArgMatches, Parser};
@@ -219,7 +218,7 @@ where
     outputs::check_outputs(&args.output, args.variance.as_deref(), &textures)?;
     let settings = args.settings(&scene)?;
     if args.variance.is_some() {
-        check_batches(&settings)?;
+        variance::check_batches(&settings)?;
     }
     if let Some(threads) = args.threads
         && !(1..=MAX_THREADS).contains(&threads)
@@ -245,7 +244,7 @@ where
     let start = Instant::now();
     let result = pool.install(|| match args.variance {
         None => render(&scene, &settings, progress),
-        Some(_) => render_batched(&scene, &settings, &render),
+        Some(_) => variance::render_batched(&scene, &settings, &render),
     })?;
     let elapsed = start.elapsed();
 
@@ -329,56 +328,5 @@ fov = 40.0
             .unwrap_err()
             .to_string();
         assert!(error.contains("fixed_pattern"), "{error}");
-    }
-}
-
-/// With `--variance`, the render is [`BATCHES`] batches: each must be a
-/// valid render of `spp / BATCHES` samples.
-fn check_batches(settings: &RenderSettings) -> Result<(), String> {
-    let batch = RenderSettings {
-        spp: settings.spp / BATCHES,
-        ..*settings
-    };
-    if settings.spp % BATCHES != 0 {
-        return Err(format!(
-            "--variance renders {BATCHES} independently seeded batches, so spp must be a \
-             multiple of {BATCHES}, got {}",
-            settings.spp
-        ));
-    }
-    batch.check().map_err(|message| {
-        format!(
-            "--variance renders {BATCHES} batches of spp/{BATCHES} = {} samples each: {message}",
-            batch.spp
-        )
-    })
-}
-
-/// The render as [`BATCHES`] independently seeded batches, with the
-/// batch-means variance (`common::check::batch_means`) and every batch's
-/// rays.
-fn render_batched<R>(scene: &Scene, settings: &RenderSettings, render: &R) -> Result<Render, String>
-where
-    R: Fn(&Scene, &RenderSettings, Progress) -> Result<Render, String>,
-{
-    let mut rays = RayCounts::default();
-    let mut refused = None;
-    let film = render_in_batches(settings, BATCHES, |batch| {
-        match render(scene, batch, Progress::Quiet) {
-            Ok(render) => {
-                rays += render.rays;
-                render.film
-            }
-            Err(message) => {
-                // The chapter refused its flags: no batch renders, and the
-                // message is returned below.
-                refused.get_or_insert(message);
-                Film::black(batch.width, batch.height)
-            }
-        }
-    });
-    match refused {
-        Some(message) => Err(message),
-        None => Ok(Render { film, rays }),
     }
 }
