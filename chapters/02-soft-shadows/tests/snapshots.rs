@@ -1,14 +1,18 @@
 //! Snapshot tests: chapter 2's scenes rendered small (64x48, 4 spp,
-//! seed 1) with each strategy and stored as text under
-//! `tests/snapshots/`; review changes with `cargo insta review`.
+//! seed 1) with each strategy and stored under `tests/snapshots/` as a
+//! short text (hash of the exact bytes, mean, thumbnail) beside a PNG; a
+//! change writes the new and old images and their difference under
+//! `target/tmp/snapshot-failures/`. Review changes with `cargo insta review`.
 
-use common::check::{snapshot_settings, snapshot_text};
+use common::check::snapshot_settings;
 use common::render::Progress;
 use common::scene::Scene;
 use soft_shadows::SoftShadowFlags;
 use std::path::Path;
 
-fn snapshot(scene_file: &str, flags: &[&str]) -> String {
+/// Renders `scene_file` with the chapter's `flags` at the snapshot
+/// settings and checks it as `name`.
+fn snapshot(name: &str, scene_file: &str, flags: &[&str]) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../scenes")
         .join(scene_file);
@@ -19,14 +23,11 @@ fn snapshot(scene_file: &str, flags: &[&str]) -> String {
         .tracer(settings.seed)
         .unwrap_or_else(|e| panic!("{e}"));
     let render = whitted::render_with(&tracer, &scene, &settings, Progress::Quiet);
-    format!(
-        "{scene_file} {flags:?} at {}x{}, {} spp, seed {}\n{}",
-        settings.width,
-        settings.height,
-        settings.spp,
-        settings.seed,
-        snapshot_text(&render.film)
-    )
+    let header = format!(
+        "{scene_file} {flags:?} at {}x{}, {} spp, seed {}",
+        settings.width, settings.height, settings.spp, settings.seed,
+    );
+    common::assert_render_snapshot!(name, header, &render.film);
 }
 
 fn parse(flags: &[&str]) -> SoftShadowFlags {
@@ -40,17 +41,22 @@ fn parse(flags: &[&str]) -> SoftShadowFlags {
 
 #[test]
 fn soft_shadows_solid_angle() {
-    insta::assert_snapshot!(snapshot("soft-shadows.toml", &[]));
+    snapshot("soft_shadows_solid_angle", "soft-shadows.toml", &[]);
 }
 
 #[test]
 fn soft_shadows_area() {
-    insta::assert_snapshot!(snapshot("soft-shadows.toml", &["--light-sampling", "area"]));
+    snapshot(
+        "soft_shadows_area",
+        "soft-shadows.toml",
+        &["--light-sampling", "area"],
+    );
 }
 
 #[test]
 fn seed_random_jitter() {
-    insta::assert_snapshot!(snapshot(
+    snapshot(
+        "seed_random_jitter",
         "soft-shadows-seed.toml",
         &[
             "--light-sampling",
@@ -58,14 +64,15 @@ fn seed_random_jitter() {
             "--shadow-rays",
             "16",
             "--shadow-jitter",
-            "random_jitter"
-        ]
-    ));
+            "random_jitter",
+        ],
+    );
 }
 
 #[test]
 fn seed_constant_jitter() {
-    insta::assert_snapshot!(snapshot(
+    snapshot(
+        "seed_constant_jitter",
         "soft-shadows-seed.toml",
         &[
             "--light-sampling",
@@ -73,12 +80,12 @@ fn seed_constant_jitter() {
             "--shadow-rays",
             "16",
             "--shadow-jitter",
-            "constant_jitter"
-        ]
-    ));
+            "constant_jitter",
+        ],
+    );
 }
 
 #[test]
 fn zero_size_light() {
-    insta::assert_snapshot!(snapshot("soft-shadows-point.toml", &[]));
+    snapshot("zero_size_light", "soft-shadows-point.toml", &[]);
 }

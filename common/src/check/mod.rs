@@ -1,9 +1,10 @@
 //! Checking a render: snapshots and statistical reference tests
 //! (chapter 1; every chapter's tests use them).
 //!
-//! - [`snapshot_text`] turns a small render into text for an insta
-//!   snapshot, the regression guard: any change to the image shows as a
-//!   reviewable diff (`cargo insta review`).
+//! - [`snapshot_text`] turns a small render into a short text for an insta
+//!   snapshot (a hash of its exact bytes, its mean and a thumbnail), the
+//!   regression guard reviewed with `cargo insta review`; [`check_snapshot`]
+//!   writes the new and old images and their difference when it changes.
 //! - [`check_against_reference`] compares a render with a stored converged
 //!   reference statistically, so that any correct implementation passes,
 //!   not only ours bit for bit.
@@ -17,4 +18,4 @@ pub use reference::{
     check_against_reference,
 };
 pub use settings::{reference_test_settings, snapshot_settings};
-pub use snapshot::snapshot_text;
+pub use snapshot::{check_snapshot, snapshot_text};
