@@ -2,26 +2,40 @@
 //!
 //! ```text
 //! cargo run --release -p common --bin compare -- render.exr reference.exr \
-//!     [--variance render.variance.exr] [--difference diff.png] [--threshold 0.02 --metric mre]
+//!     [--variance render.variance.exr] [--threshold 0.02 --metric mre]
+//!     [--difference diff.png [--view absolute|relative|log] [--scale 0.05]]
 //! ```
 //!
 //! Prints RMSE, relative MSE, mean relative error and the largest absolute
 //! difference; with the render's variance image (written by a chapter
 //! binary's `--variance` flag) also the per-pixel z-test pass rate. Writes a
-//! false-colour difference image if asked. With `--threshold`, exits with
-//! status 1 when the chosen metric exceeds it, so scripts and readers can
-//! check their work; input errors exit with status 2.
+//! false-colour difference image if asked, and prints the scale its colours
+//! stand for: by default the image's own largest difference, or a fixed
+//! `--scale`, so that two difference images drawn with the same `--scale`
+//! can be compared with each other. The relative view divides by the
+//! reference (plus the ε of the relative metrics); the log view spreads
+//! three decades below the scale, so small errors stay visible beside one
+//! bright outlier. With `--threshold`, exits with status 1 when the chosen
+//! metric exceeds it, so scripts and readers can check their work; input
+//! errors exit with status 2.
 
 use clap::{Parser, ValueEnum};
 use common::image_io::{read_linear_image, write_linear_image};
 use common::math::Vec3A;
-use common::stats::{false_colour_difference, image_metrics, z_test};
+use common::stats::{RELATIVE_EPSILON, false_colour_difference, image_metrics, z_test};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Compare an image with a reference (PNG or EXR, same size).
 #[derive(Debug, Parser)]
-#[command(version)]
+#[command(
+    version,
+    about,
+    long_about = "Compare an image with a reference (PNG or EXR, same size): print RMSE, \
+                  relative MSE, mean relative error, the largest difference and, with \
+                  --variance, the z-test pass rate; optionally write a false-colour difference \
+                  image and fail (exit 1) above a threshold. Input errors exit with status 2."
+)]
 struct Args {
     /// The image to judge.
     image: PathBuf,
@@ -33,9 +47,18 @@ struct Args {
     /// Variance of the reference's pixel means (EXR), if known.
     #[arg(long)]
     reference_variance: Option<PathBuf>,
-    /// Write a false-colour difference image here (black = equal, red = the largest difference).
-    #[arg(long)]
+    /// Write a false-colour difference image here (black = equal, then blue,
+    /// green, yellow, red = the scale or more).
+    #[arg(long, value_name = "PNG")]
     difference: Option<PathBuf>,
+    /// What the difference image shows per pixel (the largest of its channels).
+    #[arg(long, value_enum, default_value_t = View::Absolute, requires = "difference")]
+    view: View,
+    /// The difference drawn red, fixed: use the same value for two images to
+    /// compare their difference images. Default: this image's largest
+    /// difference (absolute and log views) or 1, an error of 100% (relative view).
+    #[arg(long, requires = "difference")]
+    scale: Option<f32>,
     /// Exit with status 1 if the chosen metric is above this value.
     #[arg(long)]
     threshold: Option<f64>,
@@ -45,6 +68,46 @@ struct Args {
     /// The |z| beyond which a pixel-channel fails the z-test.
     #[arg(long, default_value_t = common::check::Z_THRESHOLD)]
     z_threshold: f64,
+}
+
+/// What a difference image shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum View {
+    /// |image − reference|, linear from 0 to the scale.
+    Absolute,
+    /// |image − reference| / (reference + ε), linear from 0 to the scale.
+    Relative,
+    /// |image − reference| on a log scale, from a thousandth of the scale to the scale.
+    Log,
+}
+
+/// How many decades below the scale the log view shows.
+const LOG_DECADES: f32 = 3.0;
+
+/// The per-pixel error a view draws, before scaling: the largest channel.
+fn view_error(view: View, image: &[Vec3A], reference: &[Vec3A]) -> Vec<f32> {
+    image
+        .iter()
+        .zip(reference)
+        .map(|(x, r)| {
+            let difference = (*x - *r).abs();
+            match view {
+                View::Absolute | View::Log => difference.max_element(),
+                View::Relative => (difference / (r.abs() + RELATIVE_EPSILON)).max_element(),
+            }
+        })
+        .collect()
+}
+
+/// The position on the colour ramp, in [0, 1], of one pixel's error.
+fn ramp_position(view: View, error: f32, scale: f32) -> f32 {
+    let t = match view {
+        View::Absolute | View::Relative => error / scale,
+        // log10 through libm, as every transcendental of the project.
+        View::Log if error > 0.0 => 1.0 + (libm::log10f(error) - libm::log10f(scale)) / LOG_DECADES,
+        View::Log => 0.0,
+    };
+    t.clamp(0.0, 1.0)
 }
 
 /// The metrics `--threshold` can apply to.
@@ -58,6 +121,18 @@ enum Metric {
     Mre,
     /// 1 − the z-test pass rate (needs --variance).
     ZFail,
+}
+
+impl Metric {
+    /// The metric's name as the output prints it.
+    fn label(self) -> &'static str {
+        match self {
+            Metric::Rmse => "RMSE",
+            Metric::RelMse => "relative MSE",
+            Metric::Mre => "mean relative error",
+            Metric::ZFail => "z-test failure rate",
+        }
+    }
 }
 
 fn read(path: &Path, size: Option<(u32, u32)>) -> Result<(u32, u32, Vec<Vec3A>), String> {
@@ -76,13 +151,23 @@ fn read(path: &Path, size: Option<(u32, u32)>) -> Result<(u32, u32, Vec<Vec3A>),
 }
 
 fn run(args: &Args) -> Result<bool, String> {
+    // Checked before reading anything: a missing input must not cost a
+    // whole comparison first.
+    if args.metric == Metric::ZFail && args.variance.is_none() {
+        return Err("--metric z-fail needs --variance (the image's variance EXR)".into());
+    }
+    if let Some(scale) = args.scale
+        && !(scale.is_finite() && scale > 0.0)
+    {
+        return Err(format!("--scale must be a positive number, not {scale}"));
+    }
     let (width, height, image) = read(&args.image, None)?;
     let size = Some((width, height));
     let (_, _, reference) = read(&args.reference, size)?;
     let metrics = image_metrics(&image, &reference);
     println!("image            {}", args.image.display());
     println!("reference        {}", args.reference.display());
-    println!("rmse             {:.6}", metrics.rmse);
+    println!("RMSE             {:.6}", metrics.rmse);
     println!("relative mse     {:.6}", metrics.relative_mse);
     println!("mean rel. error  {:.6}", metrics.mean_relative_error);
     println!("max abs. diff.   {:.6}", metrics.max_abs_difference);
@@ -107,14 +192,43 @@ fn run(args: &Args) -> Result<bool, String> {
         z_fail = Some(1.0 - report.pass_rate);
     }
     if let Some(path) = &args.difference {
-        let scale = (metrics.max_abs_difference as f32).max(1e-6);
+        let errors = view_error(args.view, &image, &reference);
+        let own_scale = match args.view {
+            View::Relative => 1.0,
+            View::Absolute | View::Log => errors.iter().fold(0.0f32, |m, &e| m.max(e)),
+        };
+        let scale = args.scale.unwrap_or(own_scale).max(1e-6);
+        // The colour ramp of `false_colour_difference`, fed each pixel's
+        // ramp position as a difference against black at scale 1.
+        let positions: Vec<Vec3A> = errors
+            .iter()
+            .map(|&e| Vec3A::splat(ramp_position(args.view, e, scale)))
+            .collect();
+        let black = vec![Vec3A::ZERO; positions.len()];
         write_linear_image(
             path,
             width,
             height,
-            &false_colour_difference(&image, &reference, scale),
+            &false_colour_difference(&positions, &black, 1.0),
         )?;
-        println!("difference       {} (red = {scale:.4})", path.display());
+        let range = match args.view {
+            View::Absolute => format!("absolute difference, black = 0, red = {scale:.6}"),
+            View::Relative => format!(
+                "relative difference |image - reference| / (reference + {RELATIVE_EPSILON}), \
+                 black = 0, red = {scale:.6}"
+            ),
+            View::Log => format!(
+                "absolute difference on a log scale, black <= {:.3e}, red = {scale:.6}",
+                scale / libm::powf(10.0, LOG_DECADES)
+            ),
+        };
+        let fixed = if args.scale.is_some() {
+            "fixed by --scale"
+        } else {
+            "this image's own; pass --scale to share it"
+        };
+        println!("difference       {}", path.display());
+        println!("  colours        {range} ({fixed})");
     }
     let Some(threshold) = args.threshold else {
         return Ok(true);
@@ -127,8 +241,8 @@ fn run(args: &Args) -> Result<bool, String> {
     };
     let pass = value <= threshold;
     println!(
-        "{:?} = {value:.6} {} threshold {threshold}",
-        args.metric,
+        "{} = {value:.6} {} threshold {threshold}",
+        args.metric.label(),
         if pass { "<=" } else { ">" }
     );
     Ok(pass)

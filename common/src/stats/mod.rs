@@ -15,5 +15,5 @@ pub use chi_square::{
     ChiSquareResult, MIN_EXPECTED_COUNT, POOLED_CELL, chi_square_test, sidak_alpha,
 };
 pub use false_colour::false_colour_difference;
-pub use metrics::{ImageMetrics, image_metrics};
+pub use metrics::{ImageMetrics, RELATIVE_EPSILON, image_metrics};
 pub use z_test::{ZTestReport, z_test};
