@@ -107,12 +107,12 @@ render soft-shadows scenes/soft-shadows-large.toml "$images/soft-shadows-large.p
 
 # The sampling appendix: where each sampler puts one pixel's samples.
 echo "drawing the samplers' point sets..."
-cargo run --release -q -p reference-tests --bin point-sets
+cargo run --release -q -p reference-tests --bin point-sets -- --book
 
 # Speed against error for every strategy of every chapter (slow: it renders
 # each chapter's scene many times, and its converged reference once, cached
 # under target/report-cache/).
 echo "measuring speed against error (the reports)..."
-cargo run --release -q -p reference-tests --bin report
+cargo run --release -q -p reference-tests --bin report -- --book
 
 echo "done: figures in $images/, reports in book/src/reports/"

@@ -1,16 +1,24 @@
 //! `point-sets`: pictures of where each sampler puts its points (sampling
 //! appendix).
 //!
-//! `cargo run --release -p reference-tests --bin point-sets` writes, for
-//! each sampler, the 16 film samples of one pixel and the light dimension
-//! of the same samples, pairing them as a tracer would, to
-//! `book/src/images/point-sets/SAMPLER.svg`. Four pixels are drawn side by
-//! side so the picture shows what changes from pixel to pixel, and what
-//! does not (the seed's fixed pattern).
+//! ```text
+//! cargo run --release -p reference-tests --bin point-sets              # into target/point-sets/
+//! cargo run --release -p reference-tests --bin point-sets -- --out DIR
+//! cargo run --release -p reference-tests --bin point-sets -- --book    # into the book's images
+//! ```
+//!
+//! Writes, for each sampler, the 16 film samples of one pixel and the light
+//! dimension of the same samples, pairing them as a tracer would, to
+//! `SAMPLER.svg`. Four pixels are drawn side by side so the picture shows
+//! what changes from pixel to pixel, and what does not (the fixed pattern
+//! of the 2005 term project). The default output is under `target/`, so a
+//! reader's run never touches tracked files; `book/render-figures.sh`
+//! passes `--book`.
 
+use clap::Parser;
 use common::sampling::{Dimensions, PixelSampler, SamplerKind};
 use plotters::prelude::*;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 const SPP: u32 = 16;
 const PIXELS: u32 = 4;
@@ -76,8 +84,32 @@ fn draw(kind: SamplerKind, path: &Path) -> Result<(), String> {
     root.present().map_err(|e| fail(&e))
 }
 
+/// Draw where each sampler puts one pixel's film and light samples, as SVG.
+#[derive(Debug, Parser)]
+#[command(
+    about,
+    long_about = "Draw where each sampler puts the 16 film samples (blue dots) and light \
+                  samples (red triangles) of four neighbouring pixels: one SVG per sampler, \
+                  named SAMPLER.svg. By default into target/point-sets/ of the workspace."
+)]
+struct Args {
+    /// Write the pictures into this directory instead of target/point-sets/.
+    #[arg(long, value_name = "DIR", conflicts_with = "book")]
+    out: Option<PathBuf>,
+    /// Write the pictures into the book (book/src/images/point-sets/), as
+    /// book/render-figures.sh does.
+    #[arg(long)]
+    book: bool,
+}
+
 fn main() -> std::process::ExitCode {
-    let folder = Path::new(env!("CARGO_MANIFEST_DIR")).join("../book/src/images/point-sets");
+    let args = Args::parse();
+    let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let folder = match (args.out, args.book) {
+        (Some(folder), _) => folder,
+        (None, true) => workspace.join("book/src/images/point-sets"),
+        (None, false) => workspace.join("target/point-sets"),
+    };
     if let Err(e) = std::fs::create_dir_all(&folder) {
         eprintln!("error: cannot create {}: {e}", folder.display());
         return std::process::ExitCode::FAILURE;

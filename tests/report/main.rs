@@ -1,8 +1,9 @@
 //! `report`: speed against error for every strategy of every chapter.
 //!
 //! ```text
-//! cargo run --release -p reference-tests --bin report            # every chapter
+//! cargo run --release -p reference-tests --bin report              # every chapter, into target/reports/
 //! cargo run --release -p reference-tests --bin report -- --chapter 1
+//! cargo run --release -p reference-tests --bin report -- --book     # into book/src/reports/
 //! ```
 //!
 //! For each chapter's scene and each strategy × samples per pixel, renders
@@ -11,7 +12,9 @@
 //! squared error over the runs) against a converged reference, rendered once at `--reference-spp` and cached under
 //! `target/report-cache/`. Writes `NAME.csv`, `NAME.md` (a table ready to
 //! include in the book) and `NAME.svg` (log-log RMSE against time) to
-//! `--out`, by default `book/src/reports/`.
+//! `--out`, by default `target/reports/` of the workspace, so a reader's run
+//! never overwrites the book's tracked reports. Writing into the book is
+//! the explicit `--book`, which `book/render-figures.sh` passes.
 
 mod chapters;
 mod measure;
@@ -29,6 +32,16 @@ use std::process::ExitCode;
 
 /// Measure error against time for each chapter's strategies.
 #[derive(Debug, Parser)]
+#[command(
+    about,
+    long_about = "Measure error against time for each chapter's strategies: for each \
+                  strategy and samples per pixel, render the chapter's scene --runs times \
+                  with different seeds, keep the median wall time, count rays, and measure \
+                  the RMSE against a converged reference (cached under target/report-cache/). \
+                  Writes NAME.csv, NAME.md and NAME.svg per report, by default into \
+                  target/reports/ of the workspace. Timings are only meaningful on a quiet \
+                  machine."
+)]
 struct Args {
     /// Only this chapter (1, 2, ...); default: every chapter.
     #[arg(long)]
@@ -51,9 +64,25 @@ struct Args {
     /// Samples per pixel of the converged reference.
     #[arg(long, default_value_t = 4096)]
     reference_spp: u32,
-    /// Where to write the reports.
-    #[arg(long, default_value = "book/src/reports")]
-    out: PathBuf,
+    /// Write the reports into this directory instead of target/reports/.
+    #[arg(long, value_name = "DIR", conflicts_with = "book")]
+    out: Option<PathBuf>,
+    /// Write the reports into the book (book/src/reports/), replacing the
+    /// tracked ones, as book/render-figures.sh does.
+    #[arg(long)]
+    book: bool,
+}
+
+impl Args {
+    /// The directory the reports go to: `--out`, the book's with `--book`,
+    /// else under `target/`.
+    fn out(&self) -> PathBuf {
+        match (&self.out, self.book) {
+            (Some(folder), _) => folder.clone(),
+            (None, true) => workspace_root().join("book/src/reports"),
+            (None, false) => workspace_root().join("target/reports"),
+        }
+    }
 }
 
 fn workspace_root() -> PathBuf {
@@ -143,7 +172,7 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
          Reproduce: `cargo run --release -p reference-tests --bin report -- --chapter {}`.",
         chapter.scene, width, height, args.runs, args.reference_spp, chapter.number
     );
-    let out = workspace_root().join(&args.out);
+    let out = args.out();
     std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
     let write = |extension: &str, text: String| {
         common::image_io::write_atomically(
