@@ -104,7 +104,9 @@ struct Args {
 
 fn main() -> std::process::ExitCode {
     let args = Args::parse();
-    let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    // The `tests` crate sits one level below the workspace root.
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let workspace = manifest.parent().unwrap_or(manifest);
     let folder = match (args.out, args.book) {
         (Some(folder), _) => folder,
         (None, true) => workspace.join("book/src/images/point-sets"),

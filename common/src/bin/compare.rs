@@ -57,7 +57,7 @@ struct Args {
     /// The difference drawn red, fixed: use the same value for two images to
     /// compare their difference images. Default: this image's largest
     /// difference (absolute and log views) or 1, an error of 100% (relative view).
-    #[arg(long, requires = "difference")]
+    #[arg(long, requires = "difference", allow_hyphen_values = true)]
     scale: Option<f32>,
     /// Exit with status 1 if the chosen metric is above this value.
     #[arg(long)]
@@ -222,10 +222,10 @@ fn run(args: &Args) -> Result<bool, String> {
                 scale / libm::powf(10.0, LOG_DECADES)
             ),
         };
-        let fixed = if args.scale.is_some() {
-            "fixed by --scale"
-        } else {
-            "this image's own; pass --scale to share it"
+        let fixed = match (args.scale, args.view) {
+            (Some(_), _) => "fixed by --scale",
+            (None, View::Relative) => "the default, an error of 100%; --scale changes it",
+            (None, _) => "this image's own largest; pass --scale to share one between images",
         };
         println!("difference       {}", path.display());
         println!("  colours        {range} ({fixed})");
