@@ -159,7 +159,9 @@ mod triangle {
         assert_close(normal, Vec3A::Z, 1e-6);
         // Just past the hypotenuse x + y = 1.
         assert!(hit(&triangle, &ray([0.51, 0.5, 0.0], [0.0, 0.0, -1.0])).is_none());
+        // Just past the other two edges, x = 0 and y = 0.
         assert!(hit(&triangle, &ray([-0.01, 0.5, 0.0], [0.0, 0.0, -1.0])).is_none());
+        assert!(hit(&triangle, &ray([0.5, -0.01, 0.0], [0.0, 0.0, -1.0])).is_none());
     }
 
     #[test]

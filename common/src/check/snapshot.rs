@@ -160,7 +160,22 @@ pub fn check_snapshot(
                 &difference,
             )?;
             std::fs::copy(stored_png, folder.join("old.png")).map_err(|e| e.to_string())?;
-            let [or, og, ob] = mean(&old_pixels);
+            // The stored text's mean is the exact one; the PNG's is rounded
+            // to 8 bits.
+            let old_mean = stored
+                .as_deref()
+                .and_then(stored_body)
+                .and_then(|body| {
+                    body.lines()
+                        .find_map(|l| l.strip_prefix("mean linear rgb "))
+                })
+                .map_or_else(
+                    || {
+                        let [or, og, ob] = mean(&old_pixels);
+                        format!("{or:.4} {og:.4} {ob:.4} (from the PNG)")
+                    },
+                    str::to_owned,
+                );
             let stale = match stored.as_deref().and_then(stored_body) {
                 Some(body)
                     if !body.contains(&hash_line(old.width(), old.height(), old.as_raw())) =>
@@ -171,7 +186,7 @@ pub fn check_snapshot(
             };
             format!(
                 "snapshot {name} changed: {count} of {} pixels differ, by up to {largest:.4} (linear){stale}\n\
-                 mean linear rgb {r:.4} {g:.4} {b:.4}, was {or:.4} {og:.4} {ob:.4}\n\
+                 mean linear rgb {r:.4} {g:.4} {b:.4}, was {old_mean}\n\
                  new, old and difference (black = equal, red = {largest:.4}) images: {}/{{new,old,difference}}.png",
                 old_pixels.len(),
                 folder.display()
