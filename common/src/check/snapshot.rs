@@ -124,8 +124,16 @@ pub fn check_snapshot(
     let old = image::open(stored_png).ok().map(|image| image.to_rgb8());
     if unchanged {
         let in_sync = old.as_ref().is_some_and(|old| old.as_raw() == &srgb);
-        if !in_sync && std::env::var_os("CI").is_none_or(|v| v == "false" || v == "0") {
-            save_png(stored_png, film, &srgb)?;
+        if !in_sync {
+            if std::env::var_os("CI").is_none_or(|v| v == "false" || v == "0") {
+                save_png(stored_png, film, &srgb)?;
+            } else {
+                eprintln!(
+                    "warning: {} is missing or stale; run the snapshot tests once outside CI \
+                     and commit it, so that a failure can show the old image",
+                    stored_png.display()
+                );
+            }
         }
         return Ok(());
     }
