@@ -87,7 +87,6 @@ fn draw(kind: SamplerKind, path: &Path) -> Result<(), String> {
 /// Draw where each sampler puts one pixel's film and light samples, as SVG.
 #[derive(Debug, Parser)]
 #[command(
-    about,
     long_about = "Draw where each sampler puts the 16 film samples (blue dots) and light \
                   samples (red triangles) of four neighbouring pixels: one SVG per sampler, \
                   named SAMPLER.svg. By default into target/point-sets/ of the workspace."

@@ -33,7 +33,6 @@ use std::process::ExitCode;
 /// Measure error against time for each chapter's strategies.
 #[derive(Debug, Parser)]
 #[command(
-    about,
     long_about = "Measure error against time for each chapter's strategies: for each \
                   strategy and samples per pixel, render the chapter's scene --runs times \
                   with different seeds, keep the median wall time, count rays, and measure \

@@ -30,7 +30,6 @@ use std::process::ExitCode;
 #[derive(Debug, Parser)]
 #[command(
     version,
-    about,
     long_about = "Compare an image with a reference (PNG or EXR, same size): print RMSE, \
                   relative MSE, mean relative error, the largest difference and, with \
                   --variance, the z-test pass rate; optionally write a false-colour difference \
