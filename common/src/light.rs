@@ -65,3 +65,29 @@ impl RectangleLight {
         }
     }
 }
+
+/// How a point on a rectangle light is chosen (chapter 2's
+/// `--light-sampling`, or `light_sampling` in the scene's `[render]` table).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, clap::ValueEnum, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[value(rename_all = "snake_case")]
+pub enum LightSampling {
+    /// Uniform over the light's area (the 2005 project's scheme).
+    Area,
+    /// Uniform over the solid angle the light covers (Ureña et al. 2013).
+    #[default]
+    SolidAngle,
+}
+
+impl LightSampling {
+    /// Both strategies.
+    pub const ALL: [LightSampling; 2] = [LightSampling::Area, LightSampling::SolidAngle];
+
+    /// The name used on the command line and in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            LightSampling::Area => "area",
+            LightSampling::SolidAngle => "solid_angle",
+        }
+    }
+}

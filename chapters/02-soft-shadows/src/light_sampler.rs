@@ -15,34 +15,11 @@
 //! A sampler returns `1 / p_ω`, which stays finite (it goes to zero) where
 //! `p_ω` would overflow: at grazing angles and for far lights.
 
+pub use common::light::LightSampling;
 use common::light::RectangleLight;
 use common::math::{Vec2, Vec3A};
 use common::sampling::warps::{SphericalRectangle, square_to_rectangle, square_to_rectangle_pdf};
 use common::shapes::Rectangle;
-
-/// How a point on a rectangle light is chosen (`--light-sampling`).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, clap::ValueEnum)]
-#[value(rename_all = "snake_case")]
-pub enum LightSampling {
-    /// Uniform over the light's area (the seed's scheme).
-    Area,
-    /// Uniform over the solid angle the light covers (Ureña et al. 2013).
-    #[default]
-    SolidAngle,
-}
-
-impl LightSampling {
-    /// Both strategies.
-    pub const ALL: [LightSampling; 2] = [LightSampling::Area, LightSampling::SolidAngle];
-
-    /// The name used on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            LightSampling::Area => "area",
-            LightSampling::SolidAngle => "solid_angle",
-        }
-    }
-}
 
 /// A point on the light and the inverse of its direction's density.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -15,7 +15,7 @@ fn main() -> ExitCode {
     main_with_flags(
         chapter,
         |scene, settings, progress, flags: &SoftShadowFlags| {
-            let tracer = flags.tracer(settings.seed)?;
+            let tracer = flags.tracer(settings)?;
             Ok(whitted::render_with(&tracer, scene, settings, progress))
         },
     )

@@ -1,49 +1,50 @@
-//! Chapter 2's own command-line flags.
+//! Chapter 2's own command-line flags, which override the same choices in
+//! the scene's `[render]` table.
 
 use crate::{Estimator, LightSampling, SoftShadows};
 use common::cli::Strategy;
+use common::render::{RenderSettings, SoftShadowSettings};
 use common::sampling::{ShadowJitter, ShadowPattern};
-
-/// The most shadow rays per visible point and light accepted.
-const MAX_SHADOW_RAYS: u32 = 1 << 16;
 
 /// Flags of `soft-shadows`, after the shared ones.
 #[derive(Clone, Debug, Default, clap::Args)]
 pub struct SoftShadowFlags {
-    /// How points on rectangle lights are chosen: uniform by solid angle (default) or by area (the seed's).
-    #[arg(long, value_enum, default_value_t)]
-    pub light_sampling: LightSampling,
-    /// Shadow rays per visible point and light, a perfect square k² (the seed's 16 = 4x4); default one per camera sample, stratified across the pixel.
+    /// How points on rectangle lights are chosen: uniform by solid angle (default) or by area (the 2005 project's); overrides the scene.
+    #[arg(long, value_enum)]
+    pub light_sampling: Option<LightSampling>,
+    /// Shadow rays per visible point and light, a perfect square k² (the 2005 project's 16 = 4x4); default one per camera sample, stratified across the pixel; overrides the scene.
     #[arg(long)]
     pub shadow_rays: Option<u32>,
-    /// With --shadow-rays: a fresh jitter per shadow test (random_jitter, default) or one for the whole render (constant_jitter).
+    /// With --shadow-rays: a fresh jitter per shadow test (random_jitter, default) or one for the whole render (constant_jitter); overrides the scene.
     #[arg(long, value_enum)]
     pub shadow_jitter: Option<ShadowJitter>,
 }
 
 impl SoftShadowFlags {
-    /// The tracer these flags ask for, in a render seeded with `seed`.
-    pub fn tracer(&self, seed: u64) -> Result<SoftShadows, String> {
-        let estimator = match (self.shadow_rays, self.shadow_jitter) {
-            (None, None) => Estimator::CameraSample,
-            (None, Some(_)) => {
-                return Err(
-                    "--shadow-jitter needs --shadow-rays (the seed's scheme: --shadow-rays 16)"
-                        .into(),
-                );
-            }
-            (Some(rays), jitter) => {
-                let k = rays.isqrt();
-                if rays == 0 || rays > MAX_SHADOW_RAYS || k * k != rays {
-                    return Err(format!(
-                        "--shadow-rays must be a perfect square k² from 1 to {MAX_SHADOW_RAYS} (k x k cells on the light), got {rays}"
-                    ));
-                }
-                Estimator::ShadowRays(ShadowPattern::new(jitter.unwrap_or_default(), k, seed))
-            }
+    /// The choices of these flags, and the scene's where they make none.
+    pub fn choices(&self, settings: &RenderSettings) -> SoftShadowSettings {
+        let flags = SoftShadowSettings {
+            light_sampling: self.light_sampling,
+            shadow_rays: self.shadow_rays,
+            shadow_jitter: self.shadow_jitter,
+        };
+        flags.or(settings.soft_shadows)
+    }
+
+    /// The tracer these flags and the scene's settings ask for.
+    pub fn tracer(&self, settings: &RenderSettings) -> Result<SoftShadows, String> {
+        let choices = self.choices(settings);
+        choices.check()?;
+        let estimator = match choices.shadow_rays {
+            None => Estimator::CameraSample,
+            Some(rays) => Estimator::ShadowRays(ShadowPattern::new(
+                choices.shadow_jitter.unwrap_or_default(),
+                rays.isqrt(),
+                settings.seed,
+            )),
         };
         Ok(SoftShadows {
-            light_sampling: self.light_sampling,
+            light_sampling: choices.light_sampling.unwrap_or_default(),
             estimator,
         })
     }
@@ -51,17 +52,18 @@ impl SoftShadowFlags {
 
 impl Strategy for SoftShadowFlags {
     /// The light sampling and the estimator, as the summary line names them.
-    fn strategy(&self) -> Option<String> {
-        let estimator = match self.shadow_rays {
+    fn strategy(&self, settings: &RenderSettings) -> Option<String> {
+        let choices = self.choices(settings);
+        let estimator = match choices.shadow_rays {
             None => "one shadow ray per camera sample".to_string(),
             Some(rays) => format!(
                 "{rays} shadow rays per point, {}",
-                self.shadow_jitter.unwrap_or_default().name()
+                choices.shadow_jitter.unwrap_or_default().name()
             ),
         };
         Some(format!(
             "{} light sampling, {estimator}",
-            self.light_sampling.name()
+            choices.light_sampling.unwrap_or_default().name()
         ))
     }
 }
@@ -72,19 +74,54 @@ mod tests {
 
     #[test]
     fn the_flags_name_the_strategy_they_select() {
-        let default = SoftShadowFlags::default().strategy().unwrap();
+        let settings = RenderSettings::default();
+        let default = SoftShadowFlags::default().strategy(&settings).unwrap();
         assert_eq!(
             default,
             "solid_angle light sampling, one shadow ray per camera sample"
         );
-        let seed = SoftShadowFlags {
-            light_sampling: LightSampling::Area,
+        let project = SoftShadowFlags {
+            light_sampling: Some(LightSampling::Area),
             shadow_rays: Some(16),
             shadow_jitter: Some(ShadowJitter::ConstantJitter),
         };
         assert_eq!(
-            seed.strategy().unwrap(),
+            project.strategy(&settings).unwrap(),
             "area light sampling, 16 shadow rays per point, constant_jitter"
         );
+    }
+
+    #[test]
+    fn flags_override_the_scene_and_the_scene_fills_in_the_rest() {
+        let settings = RenderSettings {
+            soft_shadows: SoftShadowSettings {
+                light_sampling: Some(LightSampling::Area),
+                shadow_rays: Some(16),
+                shadow_jitter: None,
+            },
+            ..RenderSettings::default()
+        };
+        let flags = SoftShadowFlags {
+            light_sampling: Some(LightSampling::SolidAngle),
+            ..SoftShadowFlags::default()
+        };
+        let tracer = flags.tracer(&settings).expect("valid choices");
+        assert_eq!(tracer.light_sampling, LightSampling::SolidAngle);
+        assert_eq!(
+            tracer.estimator,
+            Estimator::ShadowRays(ShadowPattern::new(ShadowJitter::RandomJitter, 4, 0))
+        );
+        let jitter_alone = SoftShadowFlags {
+            shadow_jitter: Some(ShadowJitter::ConstantJitter),
+            ..SoftShadowFlags::default()
+        };
+        let error = jitter_alone.tracer(&RenderSettings::default()).unwrap_err();
+        assert!(error.contains("needs shadow_rays"), "{error}");
+        let not_square = SoftShadowFlags {
+            shadow_rays: Some(10),
+            ..SoftShadowFlags::default()
+        };
+        let error = not_square.tracer(&settings).unwrap_err();
+        assert!(error.contains("perfect square"), "{error}");
     }
 }

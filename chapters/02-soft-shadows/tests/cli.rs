@@ -49,13 +49,13 @@ fn bad_flags_fail_with_a_clear_message() {
     let (code, stderr) = run(&["--shadow-rays", "15"]);
     assert_eq!(code, Some(1));
     assert!(
-        stderr.contains("--shadow-rays must be a perfect square"),
+        stderr.contains("shadow_rays (--shadow-rays) must be a perfect square"),
         "{stderr}"
     );
     let (code, stderr) = run(&["--shadow-jitter", "constant_jitter"]);
     assert_eq!(code, Some(1));
     assert!(
-        stderr.contains("--shadow-jitter needs --shadow-rays"),
+        stderr.contains("shadow_jitter (--shadow-jitter) needs shadow_rays (--shadow-rays)"),
         "{stderr}"
     );
     let (code, stderr) = run(&["--light-sampling", "cosine"]);

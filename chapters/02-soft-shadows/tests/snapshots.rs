@@ -19,9 +19,7 @@ fn snapshot(name: &str, scene_file: &str, flags: &[&str]) {
     let scene = Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
     let settings = snapshot_settings(&scene.settings);
     let flags = parse(flags);
-    let tracer = flags
-        .tracer(settings.seed)
-        .unwrap_or_else(|e| panic!("{e}"));
+    let tracer = flags.tracer(&settings).unwrap_or_else(|e| panic!("{e}"));
     let render = whitted::render_with(&tracer, &scene, &settings, Progress::Quiet);
     let header = format!(
         "{scene_file} {flags:?} at {}x{}, {} spp, seed {}",

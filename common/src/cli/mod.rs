@@ -117,7 +117,7 @@ pub struct Chapter {
 pub struct NoFlags {}
 
 impl Strategy for NoFlags {
-    fn strategy(&self) -> Option<String> {
+    fn strategy(&self, _settings: &RenderSettings) -> Option<String> {
         None
     }
 }
@@ -164,11 +164,10 @@ where
         .get_matches();
     let args = ChapterArgs::<F>::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
     let flags = &args.chapter;
-    let strategy = flags.strategy();
     let result = run(
         chapter,
         &args.render,
-        strategy.as_deref(),
+        |settings| flags.strategy(settings),
         |scene, settings, progress| render(scene, settings, progress, flags),
     );
     match result {
@@ -203,7 +202,7 @@ pub fn check_chapter(chapter: Chapter, scene: &Scene) -> Result<(), String> {
 pub fn run<R>(
     chapter: Chapter,
     args: &RenderArgs,
-    strategy: Option<&str>,
+    strategy: impl Fn(&RenderSettings) -> Option<String>,
     render: R,
 ) -> Result<(), String>
 where
@@ -254,10 +253,11 @@ where
         write_linear_image(path, film.width, film.height, &film.variance)?;
     }
     if !args.quiet {
+        let strategy = strategy(&settings);
         let line = Summary {
             chapter: chapter.binary,
             settings: &settings,
-            strategy,
+            strategy: strategy.as_deref(),
             threads,
             elapsed,
             render: &result,

@@ -15,7 +15,7 @@ pub trait Strategy {
     /// The strategy in a few words (chapter 2: "solid_angle light sampling,
     /// one shadow ray per camera sample"), or `None` for a chapter that
     /// offers no choice.
-    fn strategy(&self) -> Option<String>;
+    fn strategy(&self, settings: &RenderSettings) -> Option<String>;
 }
 
 /// What the summary line reports.

@@ -12,7 +12,10 @@ mod counters;
 mod settings;
 
 pub use counters::RayCounts;
-pub use settings::{MAX_DEPTH, MAX_DIMENSION, MAX_PIXELS, MAX_SPP, RenderSettings};
+pub use settings::{
+    MAX_DEPTH, MAX_DIMENSION, MAX_PIXELS, MAX_SHADOW_RAYS, MAX_SPP, RenderSettings,
+    SoftShadowSettings,
+};
 
 use crate::film::{Film, PixelAccumulator};
 use crate::math::{Vec2, Vec3A};

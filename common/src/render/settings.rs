@@ -4,7 +4,8 @@
 //! command line; both paths go through [`RenderSettings::check`], so no
 //! input can ask for an absurd image before anything is allocated.
 
-use crate::sampling::{SamplerKind, SamplerOverrides};
+use crate::light::LightSampling;
+use crate::sampling::{SamplerKind, SamplerOverrides, ShadowJitter};
 
 /// The largest image width or height accepted.
 pub const MAX_DIMENSION: u32 = 16_384;
@@ -33,6 +34,55 @@ pub struct RenderSettings {
     pub max_depth: u32,
     /// Seed of the per-pixel random number generators.
     pub seed: u64,
+    /// Chapter 2's choices, if the scene makes them (its flags override them).
+    pub soft_shadows: SoftShadowSettings,
+}
+
+/// The most shadow rays per visible point and light accepted.
+pub const MAX_SHADOW_RAYS: u32 = 1 << 16;
+
+/// Chapter 2's strategy, as a scene's `[render]` table or chapter 2's flags
+/// choose it: each field `None` leaves the choice to the defaults.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SoftShadowSettings {
+    /// How points on rectangle lights are chosen.
+    pub light_sampling: Option<LightSampling>,
+    /// Shadow rays per visible point and light, a perfect square.
+    pub shadow_rays: Option<u32>,
+    /// How those shadow rays are jittered.
+    pub shadow_jitter: Option<ShadowJitter>,
+}
+
+impl SoftShadowSettings {
+    /// Each of `self`'s choices, or else `fallback`'s (the command line's
+    /// over the scene's).
+    pub fn or(self, fallback: Self) -> Self {
+        Self {
+            light_sampling: self.light_sampling.or(fallback.light_sampling),
+            shadow_rays: self.shadow_rays.or(fallback.shadow_rays),
+            shadow_jitter: self.shadow_jitter.or(fallback.shadow_jitter),
+        }
+    }
+
+    /// Checks that the choices make sense together.
+    pub fn check(&self) -> Result<(), String> {
+        match (self.shadow_rays, self.shadow_jitter) {
+            (None, Some(_)) => Err(
+                "shadow_jitter (--shadow-jitter) needs shadow_rays (--shadow-rays): the jitter \
+                 is that of the k x k shadow rays, as in the 2005 project's --shadow-rays 16"
+                    .into(),
+            ),
+            (Some(rays), _)
+                if rays == 0 || rays > MAX_SHADOW_RAYS || rays.isqrt().pow(2) != rays =>
+            {
+                Err(format!(
+                    "shadow_rays (--shadow-rays) must be a perfect square k² from 1 to \
+                     {MAX_SHADOW_RAYS} (k x k cells on the light), got {rays}"
+                ))
+            }
+            _ => Ok(()),
+        }
+    }
 }
 
 impl Default for RenderSettings {
@@ -45,6 +95,7 @@ impl Default for RenderSettings {
             sampler_overrides: SamplerOverrides::NONE,
             max_depth: 5,
             seed: 0,
+            soft_shadows: SoftShadowSettings::default(),
         }
     }
 }
@@ -90,7 +141,7 @@ impl RenderSettings {
                 self.max_depth
             ));
         }
-        Ok(())
+        self.soft_shadows.check()
     }
 
     /// `k` for `spp = k²` (rounded down for other values).

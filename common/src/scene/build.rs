@@ -12,7 +12,7 @@ use super::{CameraPose, Primitive, Scene, SceneError};
 use crate::light::{PointLight, RectangleLight};
 use crate::material::{FresnelModel, Material, MaterialId, TextureId};
 use crate::math::Vec3A;
-use crate::render::RenderSettings;
+use crate::render::{RenderSettings, SoftShadowSettings};
 use crate::shapes::{Plane, Rectangle, Sphere, Triangle};
 use crate::texture::{Checker, ImageTexture, Texture, TextureCache};
 use std::collections::HashMap;
@@ -93,6 +93,11 @@ fn render_settings(description: &RenderDescription) -> Check<RenderSettings> {
         sampler: description.sampler.unwrap_or(defaults.sampler),
         max_depth: description.max_depth.unwrap_or(defaults.max_depth),
         seed: description.seed.unwrap_or(defaults.seed),
+        soft_shadows: SoftShadowSettings {
+            light_sampling: description.light_sampling,
+            shadow_rays: description.shadow_rays,
+            shadow_jitter: description.shadow_jitter,
+        },
         ..defaults
     };
     settings.check()?;

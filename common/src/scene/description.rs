@@ -68,6 +68,12 @@ pub struct RenderDescription {
     pub max_depth: Option<u32>,
     /// Seed of the per-pixel random number generators.
     pub seed: Option<u64>,
+    /// Chapter 2: `area` or `solid_angle` (default).
+    pub light_sampling: Option<crate::light::LightSampling>,
+    /// Chapter 2: shadow rays per visible point and light, a perfect square.
+    pub shadow_rays: Option<u32>,
+    /// Chapter 2: `random_jitter` (default) or `constant_jitter`.
+    pub shadow_jitter: Option<crate::sampling::ShadowJitter>,
 }
 
 /// `[camera]`: a pinhole camera.

@@ -161,3 +161,23 @@ fn a_byte_order_mark_does_not_shift_columns() {
     assert_eq!(error.location, Some((1, 1)), "{error}");
     assert!(error.message.contains("unknown field `x`"), "{error}");
 }
+
+#[test]
+fn chapter_2_choices_are_read_from_render_and_checked_there() {
+    let scene = Scene::parse(
+        &format!("{CAMERA}[render]\nlight_sampling = \"area\"\nshadow_rays = 16\n"),
+        Path::new("inline.toml"),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let choices = scene.settings.soft_shadows;
+    assert_eq!(
+        choices.light_sampling,
+        Some(crate::light::LightSampling::Area)
+    );
+    assert_eq!(choices.shadow_rays, Some(16));
+    let error = error_in(&format!("{CAMERA}[render]\nshadow_rays = 10\n"));
+    assert_eq!(error.location.map(|(line, _)| line), Some(5));
+    assert!(error.message.contains("perfect square"), "{error}");
+    let error = error_in(&format!("{CAMERA}[render]\nlight_sampling = \"cosine\"\n"));
+    assert!(error.message.contains("solid_angle"), "{error}");
+}
