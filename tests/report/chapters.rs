@@ -68,7 +68,7 @@ fn chapter_1_samplers() -> Vec<ChapterStrategy> {
 }
 
 /// The chapter-2 strategies: estimators x light sampling, with the
-/// seed's two 16-ray schemes.
+/// 2005 project's two 16-ray schemes.
 fn chapter_2_light_sampling() -> Vec<ChapterStrategy> {
     use common::sampling::{ShadowJitter, ShadowPattern};
     use soft_shadows::{Estimator, LightSampling, SoftShadows};
@@ -77,12 +77,12 @@ fn chapter_2_light_sampling() -> Vec<ChapterStrategy> {
         ("1 per sample, solid angle", LightSampling::SolidAngle, None),
         ("1 per sample, area", LightSampling::Area, None),
         (
-            "16 per point, random jitter, area (seed)",
+            "16 per point, random jitter, area (2005 project)",
             LightSampling::Area,
             Some(ShadowJitter::RandomJitter),
         ),
         (
-            "16 per point, constant jitter, area (seed)",
+            "16 per point, constant jitter, area (2005 project)",
             LightSampling::Area,
             Some(ShadowJitter::ConstantJitter),
         ),

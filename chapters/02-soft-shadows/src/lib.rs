@@ -38,7 +38,7 @@ pub enum Estimator {
     /// samples (Cook 1984): the default.
     CameraSample,
     /// `k²` shadow rays per visible point and light, one per cell of a
-    /// `k × k` grid on the light, averaged (the seed project's 16), jittered
+    /// `k × k` grid on the light, averaged (the 2005 project's 16), jittered
     /// per shadow test or once for the whole render.
     ShadowRays(ShadowPattern),
 }

@@ -5,7 +5,7 @@
 //! light with the density `p_ω` of its direction, and the estimate is
 //! `f_r L cos θ / p_ω`. Two ways to pick the point:
 //!
-//! - area sampling (Cook, Porter and Carpenter 1984; the seed project):
+//! - area sampling (Cook, Porter and Carpenter 1984; the 2005 project):
 //!   uniform on the rectangle, density `1 / A` per unit area, which is
 //!   `p_ω = d² / (A cos θ_light)` per steradian (pbrt-v4, section 4.2.3);
 //! - solid-angle sampling: uniform over the spherical rectangle the light

@@ -109,11 +109,12 @@ fn progress_bar(rows: u64, progress: Progress) -> ProgressBar {
     if progress == Progress::Quiet {
         return ProgressBar::hidden();
     }
-    // indicatif draws nothing when stderr is not a terminal.
+    // indicatif draws nothing when stderr is not a terminal. No ETA: rows
+    // of sky cost almost nothing and rows of glass a great deal, so time per
+    // row so far says little about the rows left. The line fits in 60
+    // columns (30 for the bar, at most 26 for "16384/16384 rows, 00:00:00").
     let bar = ProgressBar::with_draw_target(Some(rows), ProgressDrawTarget::stderr());
-    if let Ok(style) =
-        ProgressStyle::with_template("{bar:40} {pos}/{len} rows, {elapsed} elapsed, ETA {eta}")
-    {
+    if let Ok(style) = ProgressStyle::with_template("{bar:30} {pos}/{len} rows, {elapsed}") {
         bar.set_style(style);
     }
     bar

@@ -9,7 +9,9 @@ use crate::sampling::{SamplerKind, SamplerOverrides, ShadowJitter};
 
 /// The largest image width or height accepted.
 pub const MAX_DIMENSION: u32 = 16_384;
-/// The largest number of pixels accepted (the film needs 24 bytes each).
+/// The largest number of pixels accepted: a render's peak memory is about
+/// 33 bytes per pixel (the film's mean and variance, and the image being
+/// written; measured by `book/measure-memory.sh`), some 2.2 GB at the limit.
 pub const MAX_PIXELS: u64 = 1 << 26;
 /// The largest number of samples per pixel accepted.
 pub const MAX_SPP: u32 = 1 << 16;

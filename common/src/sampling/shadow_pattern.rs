@@ -1,14 +1,15 @@
-//! The light samples of one shadow test, as the seed project took them
+//! The light samples of one shadow test, as the 2005 project took them
 //! (chapter 2).
 //!
-//! The seed casts 16 shadow rays from every visible point towards a
+//! The 2005 project (Guoning Chen, *A Practice of Distribution Ray
+//! Tracing*, CS551 term project, Oregon State University, 2005) casts 16 shadow rays from every visible point towards a
 //! rectangular light, one through each cell of a `4 × 4` grid on the light,
 //! and compares two ways of jittering them: a fresh jitter for every shadow
 //! test, and one jitter, fixed for the whole render, reused by every shadow
 //! test. The second turns noise into a visible pattern of `k²` overlapping
 //! hard shadows; the first turns it back into noise. (The course's own
 //! chapter 2 instead takes one light sample per camera sample from the
-//! sampler's light dimension; this module reproduces the seed's schemes for
+//! sampler's light dimension; this module reproduces the project's schemes for
 //! comparison.)
 
 use super::pixel_rng::derive_seed;

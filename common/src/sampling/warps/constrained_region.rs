@@ -1,4 +1,4 @@
-//! The 2005 seed's "constrained region" around the perfect reflection
+//! The 2005 project's "constrained region" around the perfect reflection
 //! direction (chapter 3, as the baseline that the Phong lobe replaces).
 //!
 //! The course page this course grew from (Guoning Chen, CS551, Oregon State
@@ -20,14 +20,14 @@
 //! rather than `cos^n α`: biased towards the mirror direction, and noisy
 //! where few samples land; chapter 3 compares it with sampling the lobe itself
 //! (`phong_lobe.rs`). The warp is kept so that the comparison runs on the
-//! seed's own scheme, with `φ_max` as a parameter.
+//! 2005 project's own scheme, with `φ_max` as a parameter.
 
 use super::hemisphere::azimuth_fraction;
 use crate::math::{Frame, Vec2, Vec3A};
 use std::f32::consts::{FRAC_1_PI, TAU};
 
 // ANCHOR: square_to_constrained_region
-/// The direction that `u` in `[0, 1)²` maps to in the seed's scheme:
+/// The direction that `u` in `[0, 1)²` maps to in the 2005 project's scheme:
 /// azimuth `2π u.x` about the unit vector `axis` and polar angle
 /// `polar_angle_max · u.y` from it, with `polar_angle_max` in `(0, π]`.
 pub fn square_to_constrained_region(u: Vec2, axis: Vec3A, polar_angle_max: f32) -> Vec3A {

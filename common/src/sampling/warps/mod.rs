@@ -16,7 +16,7 @@
 //! | solid angle of a rectangle (Ureña et al. 2013) | `spherical_rectangle.rs` | chapter 2, soft shadows |
 //! | uniform and cosine-weighted hemisphere | `hemisphere.rs`, `cosine_hemisphere.rs` | chapter 3, rough reflection |
 //! | normalised Phong lobe `cos^n` | `phong_lobe.rs` | chapter 3, rough reflection |
-//! | the 2005 seed's "constrained region" | `constrained_region.rs` | chapter 3, as the baseline |
+//! | the 2005 project's "constrained region" | `constrained_region.rs` | chapter 3, as the baseline |
 //! | square to disk (Shirley and Chiu 1997) | `disk.rs` | chapter 4, depth of field |
 //! | unit interval to shutter interval | `shutter.rs` | chapter 5, motion blur |
 //!
