@@ -7,6 +7,7 @@ use common::image_io::{ImageFormat, encode_linear_image};
 use common::render::{Progress, Render, RenderSettings};
 use common::sampling::{SamplerKind, ShadowJitter, ShadowPattern};
 use common::scene::Scene;
+use rough_reflection::{GlossEstimator, GlossRays, RoughReflection};
 use soft_shadows::{Estimator, LightSampling, SoftShadows};
 use std::path::Path;
 
@@ -48,12 +49,32 @@ fn soft_shadow_tracers() -> Vec<SoftShadows> {
     tracers
 }
 
+/// Every strategy chapter 3's flags add: each estimator, in Cook's form
+/// and split into 2 x 2 rays per rough hit.
+fn rough_reflection_tracers() -> Vec<RoughReflection> {
+    let mut tracers = Vec::new();
+    for estimator in GlossEstimator::ALL {
+        for gloss_rays in [
+            GlossRays::CameraSample,
+            GlossRays::Split { strata_per_axis: 2 },
+        ] {
+            tracers.push(RoughReflection {
+                estimator,
+                gloss_rays,
+                ..RoughReflection::default()
+            });
+        }
+    }
+    tracers
+}
+
 #[test]
 fn one_and_two_threads_give_identical_bytes_for_every_chapter_and_strategy() {
     for sampler in SamplerKind::ALL {
         for (name, scene) in [
             ("whitted", scene("whitted.toml")),
             ("soft", scene("soft-shadows.toml")),
+            ("rough", scene("rough-reflection.toml")),
         ] {
             let settings = RenderSettings {
                 width: 48,
@@ -70,8 +91,22 @@ fn one_and_two_threads_give_identical_bytes_for_every_chapter_and_strategy() {
                     Box::new(|| whitted::render(&scene, &settings, Progress::Quiet)),
                 ));
             }
-            for tracer in soft_shadow_tracers() {
-                let label = format!("soft-shadows {tracer:?}");
+            if scene.required_chapter() <= 2 {
+                for tracer in soft_shadow_tracers() {
+                    let label = format!("soft-shadows {tracer:?}");
+                    let (scene, settings) = (&scene, &settings);
+                    renders.push((
+                        label,
+                        Box::new(move || {
+                            whitted::render_with(&tracer, scene, settings, Progress::Quiet)
+                        }),
+                    ));
+                }
+            }
+            // Chapter 3's strategies differ only where a lobe is rough.
+            let rough = scene.required_chapter() == 3;
+            for tracer in rough_reflection_tracers().into_iter().filter(|_| rough) {
+                let label = format!("rough-reflection {tracer:?}");
                 let (scene, settings) = (&scene, &settings);
                 renders.push((
                     label,

@@ -64,7 +64,11 @@ fn every_scene_renders_finite_non_negative_pixels_with_every_chapter() {
 }
 
 /// Each chapter's default render, by chapter number.
-const CHAPTERS: [(u32, RenderFn); 2] = [(1, whitted::render), (2, soft_shadows::render)];
+const CHAPTERS: [(u32, RenderFn); 3] = [
+    (1, whitted::render),
+    (2, soft_shadows::render),
+    (3, rough_reflection::render),
+];
 
 #[test]
 fn every_chapter_renders_an_earlier_chapters_scene_as_that_chapter_does() {

@@ -1,5 +1,6 @@
 //! Micro-benchmarks of the hot paths (sampling appendix): each shape's
 //! intersection test, each warp, and sample generation by every sampler.
+//! (Chapter 3's warps are benchmarked in chapter 3's crate.)
 //!
 //! `cargo bench -p common --bench hot_paths` (CI only compiles them, with
 //! `cargo bench --no-run`: timings belong to a quiet machine, not to CI).
@@ -7,8 +8,8 @@
 use common::math::{Vec2, Vec3A};
 use common::ray::Ray;
 use common::sampling::warps::{
-    SphericalRectangle, square_to_constrained_region, square_to_cosine_hemisphere,
-    square_to_phong_lobe, square_to_uniform_disk_concentric, square_to_uniform_hemisphere,
+    SphericalRectangle, square_to_cosine_hemisphere, square_to_uniform_disk_concentric,
+    square_to_uniform_hemisphere,
 };
 use common::sampling::{Dimension, PixelRng, PixelSampler, SamplerKind};
 use common::shapes::{Plane, Rectangle, Shape, Sphere, Triangle};
@@ -116,20 +117,6 @@ fn warp_uniform_hemisphere(bencher: Bencher) {
 #[divan::bench]
 fn warp_cosine_hemisphere(bencher: Bencher) {
     warp_all(bencher, square_to_cosine_hemisphere);
-}
-
-#[divan::bench(args = [10.0, 1000.0])]
-fn warp_phong_lobe(bencher: Bencher, exponent: f32) {
-    let axis = Vec3A::new(0.3, 0.4, 0.5).normalize();
-    warp_all(bencher, |u| square_to_phong_lobe(u, axis, exponent));
-}
-
-#[divan::bench]
-fn warp_constrained_region(bencher: Bencher) {
-    let axis = Vec3A::new(0.3, 0.4, 0.5).normalize();
-    warp_all(bencher, |u| {
-        square_to_constrained_region(u, axis, std::f32::consts::FRAC_PI_2)
-    });
 }
 
 #[divan::bench]

@@ -11,6 +11,9 @@
 //!   `k_s`;
 //! - perfect mirror reflection and refraction, either with Whitted's constant
 //!   coefficients or with the exact dielectric Fresnel term;
+//! - a roughness exponent for each of the two rays (chapter 3): infinite,
+//!   the default, keeps the perfect ray; a finite `n` spreads it over the
+//!   normalised lobe `(n + 1) / (2π) cos^n` around the perfect direction;
 //! - Whitted's ambient term, a constant added radiance, zero by default
 //!   because it is not physical.
 
@@ -50,6 +53,12 @@ pub struct Material {
     pub mirror: Vec3A,
     /// Weight (or, with Fresnel, tint) of the refracted ray.
     pub transmission: Vec3A,
+    /// Roughness exponent of the mirror ray (chapter 3): infinite for a
+    /// perfect mirror, else the `n` of the lobe around the mirror direction.
+    pub mirror_exponent: f32,
+    /// Transmission coefficient's roughness exponent (chapter 3): infinite
+    /// for a perfect refracted ray, else the `n` of the lobe around it.
+    pub transmission_exponent: f32,
     /// Index of refraction of the inside of the surface.
     pub ior: f32,
     /// How mirror and transmitted rays are weighted.
@@ -67,6 +76,8 @@ impl Default for Material {
             exponent: 1.0,
             mirror: Vec3A::ZERO,
             transmission: Vec3A::ZERO,
+            mirror_exponent: f32::INFINITY,
+            transmission_exponent: f32::INFINITY,
             ior: 1.5,
             fresnel: FresnelModel::Constant,
             ambient: Vec3A::ZERO,
@@ -87,6 +98,11 @@ impl Material {
     /// direct lighting needs to be computed at all.
     pub fn reflects_light_sources(&self) -> bool {
         self.albedo_texture.is_some() || self.albedo != Vec3A::ZERO || self.specular != Vec3A::ZERO
+    }
+
+    /// True when the mirror or the refracted ray is rough (chapter 3).
+    pub fn is_rough(&self) -> bool {
+        self.mirror_exponent.is_finite() || self.transmission_exponent.is_finite()
     }
 
     /// True when a refracted ray may carry weight.

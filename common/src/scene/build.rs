@@ -63,6 +63,20 @@ fn positive(name: &str, value: f32) -> Check<f32> {
     }
 }
 
+/// A roughness exponent (chapter 3): absent or `inf` for the perfect ray,
+/// else a number in `[0, MAX_PHONG_EXPONENT]`.
+fn roughness_exponent(name: &str, value: Option<f32>) -> Check<f32> {
+    match value {
+        None => Ok(f32::INFINITY),
+        Some(value) if value == f32::INFINITY || (0.0..=MAX_PHONG_EXPONENT).contains(&value) => {
+            Ok(value)
+        }
+        Some(value) => Err(format!(
+            "`{name}` must lie in [0, {MAX_PHONG_EXPONENT:e}] or be inf (a perfect ray), got {value}"
+        )),
+    }
+}
+
 fn point(name: &str, vector: Vector) -> Check<Vec3A> {
     for component in vector.0 {
         finite(name, component)?;
@@ -229,6 +243,11 @@ fn material(
         exponent,
         mirror: reflectance("mirror", description.mirror)?,
         transmission: reflectance("transmission", description.transmission)?,
+        mirror_exponent: roughness_exponent("mirror_exponent", description.mirror_exponent)?,
+        transmission_exponent: roughness_exponent(
+            "transmission_exponent",
+            description.transmission_exponent,
+        )?,
         ior: positive("ior", description.ior.unwrap_or(defaults.ior))?,
         fresnel,
         ambient: color("ambient", description.ambient)?,

@@ -101,6 +101,12 @@ pub struct MaterialDescription {
     pub mirror: Option<Color>,
     /// Transmission coefficient (a tint with `fresnel = true`).
     pub transmission: Option<Color>,
+    /// Roughness exponent of the mirror ray (chapter 3); absent or `inf`
+    /// for a perfect mirror.
+    pub mirror_exponent: Option<f32>,
+    /// Roughness exponent of the refracted ray (chapter 3); absent or `inf`
+    /// for a perfect refraction.
+    pub transmission_exponent: Option<f32>,
     /// Index of refraction inside the surface.
     pub ior: Option<f32>,
     /// Use the exact dielectric Fresnel term instead of constant coefficients.

@@ -15,6 +15,9 @@ use std::fmt;
 pub enum SceneFeature {
     /// `[[rectangle_lights]]`: soft shadows.
     RectangleLights,
+    /// A finite `mirror_exponent` or `transmission_exponent`: rough
+    /// reflection or refraction.
+    RoughReflection,
 }
 
 impl SceneFeature {
@@ -22,6 +25,7 @@ impl SceneFeature {
     pub fn chapter(self) -> u32 {
         match self {
             SceneFeature::RectangleLights => 2,
+            SceneFeature::RoughReflection => 3,
         }
     }
 
@@ -29,6 +33,7 @@ impl SceneFeature {
     pub fn binary(self) -> &'static str {
         match self {
             SceneFeature::RectangleLights => "soft-shadows",
+            SceneFeature::RoughReflection => "rough-reflection",
         }
     }
 }
@@ -37,6 +42,9 @@ impl fmt::Display for SceneFeature {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
             SceneFeature::RectangleLights => "rectangle lights ([[rectangle_lights]])",
+            SceneFeature::RoughReflection => {
+                "rough reflection or refraction (a finite `mirror_exponent` or `transmission_exponent`)"
+            }
         })
     }
 }
@@ -47,6 +55,9 @@ impl Scene {
         let mut features = Vec::new();
         if !self.rectangle_lights.is_empty() {
             features.push(SceneFeature::RectangleLights);
+        }
+        if self.materials.iter().any(|material| material.is_rough()) {
+            features.push(SceneFeature::RoughReflection);
         }
         features
     }
@@ -65,5 +76,57 @@ impl Scene {
             .map(|feature| feature.chapter())
             .max()
             .unwrap_or(1)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    fn scene_with(material: &str) -> Result<Scene, crate::scene::SceneError> {
+        let source = format!(
+            "[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = 40\n\
+             [materials.m]\n{material}\n\
+             [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"m\"\n"
+        );
+        Scene::parse(&source, Path::new("rough.toml"))
+    }
+
+    #[test]
+    fn a_finite_roughness_exponent_needs_chapter_3() {
+        for perfect in ["mirror = 1", "mirror = 1\nmirror_exponent = inf"] {
+            let scene = scene_with(perfect).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(scene.required_chapter(), 1, "{perfect}");
+            assert!(!scene.materials[0].is_rough());
+        }
+        for rough in [
+            "mirror = 1\nmirror_exponent = 0",
+            "transmission = 1\ntransmission_exponent = 1e7",
+        ] {
+            let scene = scene_with(rough).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(scene.required_chapter(), 3, "{rough}");
+            let feature = scene.feature_beyond(2).expect("beyond chapter 2");
+            assert_eq!(feature, SceneFeature::RoughReflection);
+            assert_eq!(feature.binary(), "rough-reflection");
+            assert!(feature.to_string().contains("mirror_exponent"));
+        }
+    }
+
+    #[test]
+    fn negative_or_nan_roughness_exponents_are_refused_at_their_table() {
+        for (field, value) in [
+            ("mirror_exponent", "-1"),
+            ("mirror_exponent", "nan"),
+            ("transmission_exponent", "-inf"),
+            ("transmission_exponent", "2e7"),
+        ] {
+            let error = scene_with(&format!("{field} = {value}")).expect_err(value);
+            assert_eq!(error.location, Some((5, 1)), "{error}");
+            assert!(
+                error.message.contains(field) && error.message.contains("or be inf"),
+                "{error}"
+            );
+        }
     }
 }

@@ -42,7 +42,7 @@ pub fn uniform_hemisphere_to_square(direction: Vec3A) -> Vec2 {
 
 /// The azimuth of `(x, y)` as a fraction of a turn, in `[0, 1)`: the inverse
 /// of `φ = 2π u` shared by the warps that are uniform in azimuth.
-pub(super) fn azimuth_fraction(x: f32, y: f32) -> f32 {
+pub fn azimuth_fraction(x: f32, y: f32) -> f32 {
     let fraction = libm::atan2f(y, x) * (0.5 * FRAC_1_PI);
     // atan2 is in [-π, π]; a tiny negative angle plus one rounds to one.
     let wrapped = if fraction < 0.0 {

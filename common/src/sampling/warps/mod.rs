@@ -15,31 +15,29 @@
 //! | square to rectangle (area-uniform) | `rectangle.rs` | chapter 2, soft shadows |
 //! | solid angle of a rectangle (Ureña et al. 2013) | `spherical_rectangle.rs` | chapter 2, soft shadows |
 //! | uniform and cosine-weighted hemisphere | `hemisphere.rs`, `cosine_hemisphere.rs` | chapter 3, rough reflection |
-//! | normalised Phong lobe `cos^n` | `phong_lobe.rs` | chapter 3, rough reflection |
-//! | the 2005 seed's "constrained region" | `constrained_region.rs` | chapter 3, as the baseline |
 //! | square to disk (Shirley and Chiu 1997) | `disk.rs` | chapter 4, depth of field |
 //! | unit interval to shutter interval | `shutter.rs` | chapter 5, motion blur |
+//!
+//! Chapter 3's own warps, the normalised Phong lobe and the 2005 project's
+//! constrained region, live in chapter 3's crate
+//! (`chapters/03-rough-reflection/src/`), which tests them with the same
+//! tools ([`test_support`], behind the `test-support` feature).
 //!
 //! Every warp is tested the same way (see each file's tests): a chi-square
 //! goodness-of-fit test of its samples against its pdf, round trips through
 //! its inverse, a numerical check that its pdf integrates to one, and hard
 //! inputs that must not produce NaN or infinity.
 
-mod constrained_region;
 mod cosine_hemisphere;
 mod disk;
 mod hemisphere;
-mod phong_lobe;
 mod rectangle;
 mod shutter;
 mod spherical_rectangle;
 
-#[cfg(test)]
-mod test_support;
+#[cfg(any(test, feature = "test-support"))]
+pub mod test_support;
 
-pub use constrained_region::{
-    constrained_region_to_square, square_to_constrained_region, square_to_constrained_region_pdf,
-};
 pub use cosine_hemisphere::{
     cosine_hemisphere_to_square, square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf,
 };
@@ -48,9 +46,9 @@ pub use disk::{
     uniform_disk_concentric_to_square,
 };
 pub use hemisphere::{
-    square_to_uniform_hemisphere, square_to_uniform_hemisphere_pdf, uniform_hemisphere_to_square,
+    azimuth_fraction, square_to_uniform_hemisphere, square_to_uniform_hemisphere_pdf,
+    uniform_hemisphere_to_square,
 };
-pub use phong_lobe::{phong_lobe_to_square, square_to_phong_lobe, square_to_phong_lobe_pdf};
 pub use rectangle::{rectangle_to_square, square_to_rectangle, square_to_rectangle_pdf};
 pub use shutter::{interval_to_shutter, interval_to_shutter_pdf, shutter_to_interval};
 pub use spherical_rectangle::{
@@ -59,4 +57,4 @@ pub use spherical_rectangle::{
 
 /// The largest `f32` below one: where a warp's inverse must return a value
 /// in `[0, 1)` and rounding could give exactly 1.
-const ONE_MINUS_EPSILON: f32 = 1.0 - f32::EPSILON / 2.0;
+pub const ONE_MINUS_EPSILON: f32 = 1.0 - f32::EPSILON / 2.0;

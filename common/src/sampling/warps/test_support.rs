@@ -1,7 +1,10 @@
 //! What the warps' tests share (sampling appendix): the budget of
 //! chi-square tests and its Šidák-corrected significance level, fixed
 //! seeds for `PixelRng` and proptest, numerical integration, and histogram
-//! cells on the sphere around an axis.
+//! cells on the sphere around an axis. Public behind the `test-support`
+//! feature so that chapter 3 tests its own warps (the Phong lobe, the
+//! constrained region) with the same tools, at its own budget
+//! ([`assert_fits_at`]).
 //!
 //! The procedure is Mitsuba 3's `ChiSquareTest`: count samples in cells,
 //! integrate the pdf over each cell to get the expected counts, and let
@@ -20,12 +23,6 @@ pub const SAMPLES: usize = 200_000;
 
 /// Proptest cases of the area-uniform rectangle's chi-square test.
 pub const RECTANGLE_CASES: u32 = 4;
-/// Proptest cases of the normalised Phong lobe's chi-square test.
-pub const PHONG_CASES: u32 = 16;
-/// Fixed extreme Phong lobes (exponents 0 and 1e4, axes at the poles).
-pub const PHONG_EXTREMES: u32 = 4;
-/// Proptest cases of the constrained region's chi-square test.
-pub const CONSTRAINED_REGION_CASES: u32 = 8;
 /// Proptest cases of the spherical rectangle's chi-square test.
 pub const SPHERICAL_RECTANGLE_CASES: u32 = 16;
 /// Fixed hard spherical rectangles (close, grazing, tiny, huge, far).
@@ -34,17 +31,14 @@ pub const SPHERICAL_RECTANGLE_HARD: u32 = 6;
 pub const SHUTTER_CASES: u32 = 4;
 
 // ANCHOR: chi_square_budget
-/// Every chi-square test of the warps, each proptest case counted as one
-/// test: the disk, the uniform and the cosine hemisphere have one each, and
-/// two tests check that a deliberately wrong pdf is caught.
+/// Every chi-square test of common's warps, each proptest case counted as
+/// one test: the disk, the uniform and the cosine hemisphere have one each,
+/// and one test checks that a deliberately wrong pdf is caught. (Chapter
+/// 3's warps have their own budget, in chapter 3's crate.)
 pub const CHI_SQUARE_TESTS: u32 = RECTANGLE_CASES
     + 1 // disk
     + 1 // uniform hemisphere
     + 1 // cosine hemisphere
-    + PHONG_CASES
-    + PHONG_EXTREMES
-    + 1 // Phong samples tested against the wrong pdf
-    + CONSTRAINED_REGION_CASES
     + SPHERICAL_RECTANGLE_CASES
     + SPHERICAL_RECTANGLE_HARD
     + 1 // spherical rectangle samples tested against the area pdf
@@ -60,11 +54,20 @@ pub fn alpha() -> f64 {
 /// Runs a chi-square test and fails, naming the worst cells, if the
 /// samples do not fit.
 pub fn assert_fits(observed: &[f64], expected: &[f64], what: &str) -> ChiSquareResult {
+    assert_fits_at(observed, expected, what, alpha())
+}
+
+/// [`assert_fits`] at the significance level `alpha` of another budget.
+pub fn assert_fits_at(
+    observed: &[f64],
+    expected: &[f64],
+    what: &str,
+    alpha: f64,
+) -> ChiSquareResult {
     let result = chi_square_test(observed, expected);
     assert!(
-        result.p_value > alpha(),
-        "{what}: samples do not follow the pdf (alpha {:.2e}): {}",
-        alpha(),
+        result.p_value > alpha,
+        "{what}: samples do not follow the pdf (alpha {alpha:.2e}): {}",
         result.describe()
     );
     result
@@ -200,6 +203,11 @@ impl DirectionCells {
     /// The number of cells.
     pub fn len(&self) -> usize {
         (self.polar_edges.len() - 1) * self.azimuth_cells
+    }
+
+    /// True if there are no cells (never, for cells made by [`Self::new`]).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
     }
 
     /// The cell of a direction. Directions a rounding error outside the

@@ -1,5 +1,5 @@
 //! Directions distributed as a normalised Phong lobe `cos^n θ` around an
-//! arbitrary axis (chapter 3).
+//! arbitrary axis (chapter 3, the importance estimator's warp).
 //!
 //! The lobe's density per steradian is `(n + 1) / (2π) cos^n θ` on the
 //! hemisphere around the axis. Its polar CDF is `1 - cos^(n+1) θ`, so
@@ -21,8 +21,8 @@
 //! product and evaluates `cos^n θ` as `exp(n ln(1 - (1 - cos θ)))` with
 //! `ln_1p`, so neither loses the digits that matter.
 
-use super::hemisphere::azimuth_fraction;
-use crate::math::{Frame, Vec2, Vec3A};
+use common::math::{Frame, Vec2, Vec3A};
+use common::sampling::warps::{ONE_MINUS_EPSILON, azimuth_fraction};
 use std::f32::consts::{FRAC_1_PI, TAU};
 
 // ANCHOR: square_to_phong_lobe
@@ -67,7 +67,7 @@ pub fn phong_lobe_to_square(direction: Vec3A, axis: Vec3A, exponent: f32) -> Vec
         0.0
     };
     Vec2::new(
-        polar.min(super::ONE_MINUS_EPSILON),
+        polar.min(ONE_MINUS_EPSILON),
         azimuth_fraction(local.x, local.y),
     )
 }
@@ -87,13 +87,14 @@ fn cos_power(cos_theta: f32, sin_squared: f32, power: f32) -> f32 {
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_support::{
-        DirectionCells, PHONG_CASES, PHONG_EXTREMES, SAMPLES, alpha, assert_fits, axes,
-        periodic_distance, phong_polar_cut, proptest_config, seed_from, uniform_2d,
-    };
     use super::*;
-    use crate::sampling::PixelRng;
-    use crate::stats::chi_square_test;
+    use crate::chi_square_budget::{PHONG_CASES, PHONG_EXTREMES, alpha, assert_fits};
+    use common::sampling::PixelRng;
+    use common::sampling::warps::test_support::{
+        DirectionCells, SAMPLES, axes, periodic_distance, phong_polar_cut, proptest_config,
+        seed_from, uniform_2d,
+    };
+    use common::stats::chi_square_test;
     use proptest::prelude::*;
     use std::f64::consts::FRAC_PI_2;
 

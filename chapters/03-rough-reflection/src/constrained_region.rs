@@ -1,8 +1,9 @@
-//! The 2005 seed's "constrained region" around the perfect reflection
-//! direction (chapter 3, as the baseline that the Phong lobe replaces).
+//! The 2005 project's "constrained region" around the perfect reflection
+//! direction (chapter 3, the seed estimator's warp: the baseline that the
+//! Phong lobe replaces).
 //!
-//! The course page this course grew from (Guoning Chen, CS551, Oregon State
-//! University, 2005) made reflections rough by sampling the hemisphere
+//! Guoning Chen, *A Practice of Distribution Ray Tracing*, CS551 term
+//! project, Oregon State University, 2005, made reflections rough by sampling the hemisphere
 //! around the mirror direction in its parametric form: azimuth in
 //! `[0, 2π]` and polar angle in `[0, φ_max]` (`φ_max = π/2` on that page),
 //! with stratified `u` mapped *linearly* onto both angles. (The page calls
@@ -20,14 +21,14 @@
 //! rather than `cos^n α`: biased towards the mirror direction, and noisy
 //! where few samples land; chapter 3 compares it with sampling the lobe itself
 //! (`phong_lobe.rs`). The warp is kept so that the comparison runs on the
-//! seed's own scheme, with `φ_max` as a parameter.
+//! 2005 project's own scheme, with `φ_max` as a parameter.
 
-use super::hemisphere::azimuth_fraction;
-use crate::math::{Frame, Vec2, Vec3A};
+use common::math::{Frame, Vec2, Vec3A};
+use common::sampling::warps::{ONE_MINUS_EPSILON, azimuth_fraction};
 use std::f32::consts::{FRAC_1_PI, TAU};
 
 // ANCHOR: square_to_constrained_region
-/// The direction that `u` in `[0, 1)²` maps to in the seed's scheme:
+/// The direction that `u` in `[0, 1)²` maps to in the 2005 project's scheme:
 /// azimuth `2π u.x` about the unit vector `axis` and polar angle
 /// `polar_angle_max · u.y` from it, with `polar_angle_max` in `(0, π]`.
 pub fn square_to_constrained_region(u: Vec2, axis: Vec3A, polar_angle_max: f32) -> Vec3A {
@@ -72,18 +73,18 @@ pub fn constrained_region_to_square(direction: Vec3A, axis: Vec3A, polar_angle_m
     let polar = libm::atan2f(direction.cross(axis).length(), local.z);
     Vec2::new(
         azimuth_fraction(local.x, local.y),
-        (polar / polar_angle_max).clamp(0.0, super::ONE_MINUS_EPSILON),
+        (polar / polar_angle_max).clamp(0.0, ONE_MINUS_EPSILON),
     )
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_support::{
-        CONSTRAINED_REGION_CASES, DirectionCells, SAMPLES, assert_fits, axes, periodic_distance,
-        proptest_config, seed_from, uniform_2d,
-    };
     use super::*;
-    use crate::sampling::PixelRng;
+    use crate::chi_square_budget::{CONSTRAINED_REGION_CASES, assert_fits};
+    use common::sampling::PixelRng;
+    use common::sampling::warps::test_support::{
+        DirectionCells, SAMPLES, axes, periodic_distance, proptest_config, seed_from, uniform_2d,
+    };
     use proptest::prelude::*;
     use std::f32::consts::{FRAC_PI_2, PI};
 
