@@ -56,8 +56,8 @@ pub struct Material {
     /// Roughness exponent of the mirror ray (chapter 3): infinite for a
     /// perfect mirror, else the `n` of the lobe around the mirror direction.
     pub mirror_exponent: f32,
-    /// Transmission coefficient's roughness exponent (chapter 3): infinite
-    /// for a perfect refracted ray, else the `n` of the lobe around it.
+    /// Roughness exponent of the refracted ray (chapter 3): infinite for a
+    /// perfect refraction, else the `n` of the lobe around it.
     pub transmission_exponent: f32,
     /// Index of refraction of the inside of the surface.
     pub ior: f32,

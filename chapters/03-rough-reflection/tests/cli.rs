@@ -1,0 +1,88 @@
+//! The `rough-reflection` binary: its own flags are checked before
+//! rendering, it renders chapter 3's scene with every strategy, and
+//! chapter 2 refuses a rough scene, naming chapter 3.
+
+use common::cli::{Chapter, check_chapter};
+use common::scene::Scene;
+use std::path::Path;
+use std::process::Command;
+
+const SCENE: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../scenes/rough-reflection.toml"
+);
+
+fn run(flags: &[&str]) -> (Option<i32>, String) {
+    let out = std::env::temp_dir().join(format!("rough-cli-{}.png", std::process::id()));
+    let output = Command::new(env!("CARGO_BIN_EXE_rough-reflection"))
+        .args([
+            SCENE,
+            "-o",
+            out.to_str().unwrap(),
+            "--width",
+            "8",
+            "--height",
+            "6",
+            "--spp",
+            "1",
+        ])
+        .args(flags)
+        .output()
+        .expect("the binary runs");
+    let _ = std::fs::remove_file(&out);
+    (
+        output.status.code(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn renders_with_every_strategy() {
+    for flags in [
+        &[][..],
+        &["--gloss-estimator", "uniform"],
+        &["--gloss-estimator", "seed", "--gloss-rays", "16"],
+        &["--gloss-rays", "4", "--light-sampling", "area"],
+    ] {
+        let (code, stderr) = run(flags);
+        assert_eq!(code, Some(0), "{flags:?}: {stderr}");
+        assert!(
+            stderr.contains("rough-reflection: 8x6 at 1 spp"),
+            "{stderr}"
+        );
+    }
+}
+
+#[test]
+fn bad_flags_fail_with_a_clear_message() {
+    let (code, stderr) = run(&["--gloss-rays", "15"]);
+    assert_eq!(code, Some(1));
+    assert!(
+        stderr.contains("--gloss-rays must be a perfect square"),
+        "{stderr}"
+    );
+    let (code, stderr) = run(&["--gloss-estimator", "cosine"]);
+    assert_eq!(code, Some(2));
+    assert!(stderr.contains("importance"), "{stderr}");
+}
+
+#[test]
+fn chapter_2_refuses_a_rough_scene_and_names_chapter_3() {
+    let scene = Scene::load(Path::new(SCENE)).unwrap_or_else(|e| panic!("{e}"));
+    let chapter_2 = Chapter {
+        number: 2,
+        binary: "soft-shadows",
+    };
+    let message = check_chapter(chapter_2, &scene).unwrap_err();
+    assert!(
+        message.contains("rough reflection or refraction")
+            && message.contains("chapter 3")
+            && message.contains("-p rough-reflection"),
+        "{message}"
+    );
+    let chapter_3 = Chapter {
+        number: 3,
+        binary: "rough-reflection",
+    };
+    assert_eq!(check_chapter(chapter_3, &scene), Ok(()));
+}

@@ -1,0 +1,102 @@
+//! The tolerant reference tests of chapter 3 (see `common::check`):
+//!
+//! - the showcase scene, by importance sampling in both forms at 64 spp,
+//!   against one converged 4096-spp reference (the uniform estimator is
+//!   unbiased too, but its weights, up to `n + 1`, need far more samples:
+//!   the furnace tests check it where it converges);
+//! - the limit `n → ∞`: chapter 1's scene with every mirror and glass lobe
+//!   at exponent 10⁶, rendered by chapter 3, against chapter 1's own
+//!   converged render of the perfect scene.
+//!
+//! Regenerate the references with
+//! `DRT_WRITE_REFERENCES=1 cargo test -p rough-reflection --test reference`.
+
+use common::check::{check_against_reference, reference_test_settings};
+use common::render::Progress;
+use common::scene::Scene;
+use rough_reflection::{GlossRays, RoughReflection};
+use std::path::Path;
+
+fn scene_file(name: &str) -> (Scene, String) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenes")
+        .join(name);
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
+    let scene = Scene::parse(&text, &path).unwrap_or_else(|e| panic!("{e}"));
+    (scene, text)
+}
+
+fn check(
+    name: &str,
+    scene: &Scene,
+    tracer: &RoughReflection,
+    reference: impl FnOnce() -> common::film::Film,
+    label: &str,
+) {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let (settings, _) = reference_test_settings(&scene.settings);
+    let render = whitted::render_with(tracer, scene, &settings, Progress::Quiet);
+    let result = check_against_reference(
+        name,
+        &render.film,
+        &manifest.join("tests/references"),
+        &Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("reference-failures-{label}")),
+        reference,
+    );
+    match result {
+        Ok(report) => println!("{label}: {report}"),
+        Err(report) => panic!("{label}: {report}"),
+    }
+}
+
+fn showcase(tracer: &RoughReflection, label: &str) {
+    let (scene, _) = scene_file("rough-reflection.toml");
+    let (_, reference_settings) = reference_test_settings(&scene.settings);
+    let reference = || rough_reflection::render(&scene, &reference_settings, Progress::Quiet).film;
+    check("rough-reflection", &scene, tracer, reference, label);
+}
+
+#[test]
+fn importance_sampling_matches_the_reference() {
+    showcase(&RoughReflection::default(), "importance");
+}
+
+#[test]
+fn importance_sampling_split_into_4_rays_matches_the_reference() {
+    let tracer = RoughReflection {
+        gloss_rays: GlossRays::Split { strata_per_axis: 2 },
+        ..RoughReflection::default()
+    };
+    showcase(&tracer, "importance-4-rays");
+}
+
+// ANCHOR: sharp_limit
+/// At `n = 10⁶` the lobes are a few milliradians wide: chapter 3's image of
+/// chapter 1's scene must match chapter 1's perfect mirror and glass.
+#[test]
+fn sharp_lobes_converge_to_chapter_1s_mirror_and_glass() {
+    let (_, text) = scene_file("whitted.toml");
+    // Closer, so that the two spheres fill most of the image.
+    let text = text.replace("fov = 38", "fov = 17");
+    let perfect =
+        Scene::parse(&text, Path::new("whitted-close.toml")).unwrap_or_else(|e| panic!("{e}"));
+    let rough_text = text
+        .replace("mirror = 0.85", "mirror = 0.85\nmirror_exponent = 1e6")
+        .replace(
+            "fresnel = true",
+            "fresnel = true\nmirror_exponent = 1e6\ntransmission_exponent = 1e6",
+        );
+    let rough = Scene::parse(&rough_text, Path::new("whitted-rough.toml"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(rough.required_chapter(), 3, "the lobes must be rough");
+    let (_, reference_settings) = reference_test_settings(&perfect.settings);
+    let reference = || whitted::render(&perfect, &reference_settings, Progress::Quiet).film;
+    check(
+        "whitted-sharp-limit",
+        &rough,
+        &RoughReflection::default(),
+        reference,
+        "sharp-limit",
+    );
+}
+// ANCHOR_END: sharp_limit
