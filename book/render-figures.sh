@@ -20,7 +20,7 @@ images=book/src/images
 mkdir -p "$images"
 
 echo "building the chapter binaries and the figure tools (release)..."
-cargo build --release -q -p whitted -p soft-shadows -p reference-tests
+cargo build --release -q -p whitted -p soft-shadows -p rough-reflection -p reference-tests
 
 # render CHAPTER SCENE OUTPUT [FLAGS...]: one figure, with the chapter's binary.
 render() {
@@ -104,6 +104,38 @@ render soft-shadows scenes/soft-shadows-point.toml "$images/soft-shadows-point.p
 render soft-shadows scenes/soft-shadows-small.toml "$images/soft-shadows-small.png"
 render soft-shadows scenes/soft-shadows.toml "$images/soft-shadows.png"
 render soft-shadows scenes/soft-shadows-large.toml "$images/soft-shadows-large.png"
+
+echo "rendering chapter 3 figures..."
+# The chapter's title image, keeping its summary line as for chapters 1 and 2.
+echo "  $images/rough-reflection-title.png <- rough-reflection scenes/rough-reflection.toml (with its summary)"
+if ! cargo run --release -q -p rough-reflection -- scenes/rough-reflection.toml \
+    -o "$images/rough-reflection-title.png" --width 640 --height 480 --spp 16 2> "$log"; then
+    cat "$log" >&2
+    exit 1
+fi
+if ! grep -E "${summary_format/whitted/rough-reflection}" "$log" > "$summary" || [[ "$(wc -l < "$summary")" -ne 1 ]]; then
+    echo "render-figures: the rough-reflection binary printed no single summary line in the expected format:" >&2
+    cat "$log" >&2
+    exit 1
+fi
+cp "$summary" book/src/generated/rough-reflection-summary.txt
+
+# The three estimators side by side, one lobe ray per camera sample, 16 spp.
+for estimator in seed uniform importance; do
+    render rough-reflection scenes/rough-reflection.toml "$images/rough-reflection-$estimator.png" \
+        --gloss-estimator "$estimator"
+done
+# The splitting form: the 2005 project's 16 rays per rough hit at 1 spp.
+render rough-reflection scenes/rough-reflection.toml "$images/rough-reflection-seed-16-rays.png" \
+    --gloss-estimator seed --gloss-rays 16 --spp 1
+render rough-reflection scenes/rough-reflection.toml "$images/rough-reflection-importance-16-rays.png" \
+    --gloss-rays 16 --spp 1
+
+# The 2005 project's eight images (commands from the scenes' headers).
+for scene in scenes/rough-seed-*.toml; do
+    name="$(basename "$scene" .toml)"
+    render rough-reflection "$scene" "$images/$name.png" --gloss-estimator seed --gloss-rays 16
+done
 
 # The sampling appendix: where each sampler puts one pixel's samples.
 echo "drawing the samplers' point sets..."
