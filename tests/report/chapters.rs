@@ -126,6 +126,53 @@ fn soft_shadows_report(name: &'static str, title: &'static str, scene: &'static 
     }
 }
 
+/// The chapter-3 strategies: each estimator in Cook's form, and the
+/// splitting form with 16 rays per rough hit (at 1 and 4 spp only: its
+/// cost grows as 16 to the number of rough hits along a path).
+fn chapter_3_gloss() -> Vec<ChapterStrategy> {
+    use rough_reflection::{GlossEstimator, GlossRays, RoughReflection};
+    let split = GlossRays::Split { strata_per_axis: 4 };
+    let strategies: [(&str, GlossEstimator, GlossRays); 5] = [
+        (
+            "importance, 1 per sample",
+            GlossEstimator::Importance,
+            GlossRays::CameraSample,
+        ),
+        (
+            "uniform, 1 per sample",
+            GlossEstimator::Uniform,
+            GlossRays::CameraSample,
+        ),
+        (
+            "seed, 1 per sample",
+            GlossEstimator::Seed,
+            GlossRays::CameraSample,
+        ),
+        ("importance, 16 per hit", GlossEstimator::Importance, split),
+        ("seed, 16 per hit (2005)", GlossEstimator::Seed, split),
+    ];
+    strategies
+        .into_iter()
+        .map(|(name, estimator, gloss_rays)| ChapterStrategy {
+            strategy: Strategy::new(name, move |scene, settings| {
+                let tracer = RoughReflection {
+                    estimator,
+                    gloss_rays,
+                    ..RoughReflection::default()
+                };
+                whitted::render_with(&tracer, scene, settings, Progress::Quiet)
+            }),
+            accepts: Box::new(move |settings| {
+                settings.check()?;
+                if gloss_rays != GlossRays::CameraSample && settings.spp > 4 {
+                    return Err("16 rays per rough hit are measured up to 4 spp".into());
+                }
+                Ok(())
+            }),
+        })
+        .collect()
+}
+
 /// Every chapter with a report.
 pub fn all() -> Vec<Chapter> {
     vec![
@@ -153,5 +200,14 @@ pub fn all() -> Vec<Chapter> {
             "Chapter 2, a 4 m light close above: soft-shadow error by estimator and light sampling",
             "scenes/soft-shadows-near.toml",
         ),
+        Chapter {
+            number: 3,
+            name: "chapter-3-rough-reflection",
+            title: "Chapter 3: rough-reflection error by estimator and form",
+            scene: "scenes/rough-reflection.toml",
+            size: (160, 120),
+            reference: |scene, settings| rough_reflection::render(scene, settings, Progress::Quiet),
+            strategies: chapter_3_gloss,
+        },
     ]
 }
