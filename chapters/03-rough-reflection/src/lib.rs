@@ -195,7 +195,9 @@ impl RoughReflection {
 }
 
 /// The estimate of one lobe sample: its weight times its radiance, or for
-/// the self-normalised estimator the ratio `w L / w`, which is `L`.
+/// the self-normalised estimator the ratio `w L / w`, which is `L`; zero,
+/// with no ray cast, where the weight is zero (for the ratio, `0 / 0`: a
+/// `cos^n` that underflowed far from the axis).
 fn one_ray<T: Tracer>(
     outer: Outer<T>,
     point: &ShadingPoint,

@@ -37,8 +37,8 @@ const ANGLES: [f64; 6] = [0.0, 30.0, 60.0, 80.0, 89.0, 89.9];
 
 /// Every z-test of this file: the importance estimator's mirror cases, the
 /// uniform estimator's (exponents up to 100), the splitting form's (three
-/// angles, four exponents) and the glass cases (four exponents, three angles).
-const Z_TESTS: usize = 7 * 6 + 4 * 6 + 4 * 3 + 4 * 3;
+/// angles, four exponents) and the glass cases (five exponents, three angles).
+const Z_TESTS: usize = 7 * 6 + 4 * 6 + 4 * 3 + 5 * 3;
 
 fn critical_z() -> f64 {
     let each = 1.0 - (1.0 - 0.01f64).powf(1.0 / Z_TESTS as f64);
@@ -203,7 +203,7 @@ fn the_splitting_form_returns_the_same_fraction() {
 fn rough_glass_conserves_energy_up_to_the_lost_fractions() {
     let ior = 1.5f64;
     let importance = RoughReflection::default();
-    for exponent in [1.0f32, 10.0, 1e3, 1e6] {
+    for exponent in [0.0f32, 1.0, 10.0, 1e3, 1e6] {
         for theta in [0.0f64, 45.0, 85.0] {
             let material = format!(
                 "transmission = 1\nfresnel = true\nior = {ior}\n\
