@@ -45,6 +45,20 @@ impl Builder<'_> {
     }
 }
 
+/// A roughness exponent (chapter 3): absent or `inf` for the perfect ray,
+/// else a number in `[0, MAX_PHONG_EXPONENT]`.
+fn roughness_exponent(name: &str, value: Option<f32>) -> Check<f32> {
+    match value {
+        None => Ok(f32::INFINITY),
+        Some(value) if value == f32::INFINITY || (0.0..=MAX_PHONG_EXPONENT).contains(&value) => {
+            Ok(value)
+        }
+        Some(value) => Err(format!(
+            "`{name}` must lie in [0, {MAX_PHONG_EXPONENT:e}] or be inf (a perfect ray), got {value}"
+        )),
+    }
+}
+
 fn camera(description: &CameraDescription) -> Check<CameraPose> {
     let eye = point("eye", description.eye)?;
     let look_at = point("look_at", description.look_at)?;
@@ -165,6 +179,11 @@ fn material(
         exponent,
         mirror: reflectance("mirror", description.mirror)?,
         transmission: reflectance("transmission", description.transmission)?,
+        mirror_exponent: roughness_exponent("mirror_exponent", description.mirror_exponent)?,
+        transmission_exponent: roughness_exponent(
+            "transmission_exponent",
+            description.transmission_exponent,
+        )?,
         ior: ior(description.ior.unwrap_or(defaults.ior))?,
         fresnel,
         ambient: color("ambient", description.ambient)?,
