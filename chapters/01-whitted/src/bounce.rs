@@ -108,18 +108,20 @@ impl Bounce {
         if self.depth >= limits.max_depth {
             return children;
         }
-        // The branches worth a ray, heaviest first, as many as the budget pays.
-        let mut traced: Vec<(usize, f32)> = (0..N)
-            .filter_map(|i| worth(weights[i]).map(|t| (i, t)))
-            .collect();
-        traced.sort_by(|a, b| b.1.total_cmp(&a.1));
-        traced.truncate(self.rays_left as usize);
+        // The branches worth a ray, heaviest first, as many as the budget
+        // pays (in arrays, so that no hit allocates).
+        let worths: [Option<f32>; N] = std::array::from_fn(|i| worth(weights[i]));
+        let mut order: [usize; N] = std::array::from_fn(|i| i);
+        let rank = |i: usize| worths[i].unwrap_or(-1.0);
+        order.sort_unstable_by(|&a, &b| rank(b).total_cmp(&rank(a)));
+        let traced = worths.iter().flatten().count().min(self.rays_left as usize);
+        let traced = &order[..traced];
         let spare = self.rays_left - traced.len() as u32;
-        let total: f64 = traced.iter().map(|&(_, t)| t as f64).sum();
+        let total: f64 = traced.iter().map(|&i| rank(i) as f64).sum();
         let mut given = 0;
-        for &(i, t) in &traced {
+        for &i in traced {
             // Rounded down, and never more than is left after rounding.
-            let share = ((spare as f64 * t as f64 / total) as u32).min(spare - given);
+            let share = ((spare as f64 * rank(i) as f64 / total) as u32).min(spare - given);
             given += share;
             children[i] = Some(Bounce {
                 depth: self.depth + 1,
@@ -128,7 +130,7 @@ impl Bounce {
             });
         }
         // What rounding left over goes to the heaviest branch.
-        if let Some(&(heaviest, _)) = traced.first()
+        if let Some(&heaviest) = traced.first()
             && let Some(child) = &mut children[heaviest]
         {
             child.rays_left += spare - given;

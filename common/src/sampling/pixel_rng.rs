@@ -15,6 +15,7 @@ pub struct PixelRng(Pcg32);
 
 /// SplitMix64's finaliser (Steele, Lea and Flood 2014): scrambles the pixel
 /// index and seed so neighbouring pixels get unrelated PCG states.
+#[inline]
 pub(crate) fn mix64(mut z: u64) -> u64 {
     z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);

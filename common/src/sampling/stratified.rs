@@ -42,6 +42,7 @@ pub fn stratified_1d(stratum: u32, strata: u32, rng: &mut PixelRng) -> f32 {
 /// stratum, onto 1.0 and the next pixel. Rare for small `k` (a few in 2^24
 /// draws) but once every few pixels at `k = 256`, it would break "one
 /// sample per stratum". Points already inside are returned unchanged.
+#[inline]
 pub(crate) fn keep_in_stratum(point: f32, stratum: u32, strata: u32) -> f32 {
     // f32 × u32 is exact in f64, so these comparisons are exact.
     let n = strata as f64;

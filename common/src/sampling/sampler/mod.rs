@@ -91,6 +91,16 @@ impl SamplerKind {
         }
     }
 
+    /// The seed purpose of this kind's dimensions (see [`derive_seed`]).
+    fn family(self) -> u64 {
+        match self {
+            SamplerKind::Independent => INDEPENDENT_PURPOSE,
+            SamplerKind::Stratified => STRATIFIED_PURPOSE,
+            SamplerKind::FixedPattern => FIXED_PATTERN_PURPOSE,
+            SamplerKind::Sobol => SOBOL_PURPOSE,
+        }
+    }
+
     /// True if this kind tiles the pixel with `k × k` strata, so that spp
     /// must be a perfect square.
     pub fn needs_square_spp(self) -> bool {
@@ -193,8 +203,10 @@ pub struct PixelSampler {
     spp: u32,
     strata_per_axis: u32,
     seed: u64,
-    /// The current pixel.
-    pixel: (u32, u32),
+    /// The seed of each kind's dimensions, in [`SamplerKind::ALL`]'s order.
+    family_seeds: [u64; 4],
+    /// A hash of the current pixel's position.
+    pixel_hash: u64,
     /// The film's generator for the current pixel (independent and
     /// stratified kinds; the fixed pattern's is the same in every pixel).
     film_rng: PixelRng,
@@ -254,7 +266,8 @@ impl PixelSampler {
             spp,
             strata_per_axis,
             seed,
-            pixel: (0, 0),
+            family_seeds: SamplerKind::ALL.map(|kind| derive_seed(seed, kind.family())),
+            pixel_hash: 0,
             film_rng: PixelRng::for_pixel(seed, 0, 0),
             tracer_rng: PixelRng::for_pixel(derive_seed(seed, TRACER_PURPOSE), 0, 0),
             index: 0,
@@ -264,7 +277,7 @@ impl PixelSampler {
 
     /// Moves to pixel `(x, y)`; its samples depend on nothing else.
     pub fn start_pixel(&mut self, x: u32, y: u32) {
-        self.pixel = (x, y);
+        self.pixel_hash = mix64(((y as u64) << 32) | x as u64);
         self.film_rng = match self.kind {
             SamplerKind::FixedPattern => {
                 PixelRng::for_pixel(derive_seed(self.seed, FIXED_PATTERN_PURPOSE), 0, 0)
@@ -295,7 +308,9 @@ impl PixelSampler {
             SamplerKind::Stratified | SamplerKind::FixedPattern => {
                 super::stratified_2d(index, k, &mut self.film_rng)
             }
-            SamplerKind::Sobol => sobol::sample_2d(self.dimension_key(SOBOL_PURPOSE, 0), index),
+            SamplerKind::Sobol => {
+                sobol::sample_2d(self.dimension_key(SamplerKind::Sobol, 0), index)
+            }
         }
     }
     // ANCHOR_END: start_sample
@@ -306,17 +321,22 @@ impl PixelSampler {
         let dimension = self.take_dimension();
         let (index, k) = (self.index, self.strata_per_axis);
         match self.overrides.kind(self.kind, purpose) {
-            SamplerKind::Independent => {
-                independent::sample_2d(self.dimension_key(INDEPENDENT_PURPOSE, dimension), index)
-            }
-            SamplerKind::Stratified => {
-                stratified::sample_2d(self.dimension_key(STRATIFIED_PURPOSE, dimension), index, k)
-            }
-            SamplerKind::FixedPattern => {
-                stratified::sample_2d(self.pattern_key(dimension), index, k)
-            }
+            SamplerKind::Independent => independent::sample_2d(
+                self.dimension_key(SamplerKind::Independent, dimension),
+                index,
+            ),
+            SamplerKind::Stratified => stratified::sample_2d(
+                self.dimension_key(SamplerKind::Stratified, dimension),
+                index,
+                k,
+            ),
+            SamplerKind::FixedPattern => stratified::sample_2d(
+                self.dimension_key(SamplerKind::FixedPattern, dimension),
+                index,
+                k,
+            ),
             SamplerKind::Sobol => {
-                sobol::sample_2d(self.dimension_key(SOBOL_PURPOSE, dimension), index)
+                sobol::sample_2d(self.dimension_key(SamplerKind::Sobol, dimension), index)
             }
         }
     }
@@ -326,19 +346,22 @@ impl PixelSampler {
         let dimension = self.take_dimension();
         let (index, spp) = (self.index, self.spp);
         match self.overrides.kind(self.kind, purpose) {
-            SamplerKind::Independent => {
-                independent::sample_1d(self.dimension_key(INDEPENDENT_PURPOSE, dimension), index)
-            }
+            SamplerKind::Independent => independent::sample_1d(
+                self.dimension_key(SamplerKind::Independent, dimension),
+                index,
+            ),
             SamplerKind::Stratified => stratified::sample_1d(
-                self.dimension_key(STRATIFIED_PURPOSE, dimension),
+                self.dimension_key(SamplerKind::Stratified, dimension),
                 index,
                 spp,
             ),
-            SamplerKind::FixedPattern => {
-                stratified::sample_1d(self.pattern_key(dimension), index, spp)
-            }
+            SamplerKind::FixedPattern => stratified::sample_1d(
+                self.dimension_key(SamplerKind::FixedPattern, dimension),
+                index,
+                spp,
+            ),
             SamplerKind::Sobol => {
-                sobol::sample_1d(self.dimension_key(SOBOL_PURPOSE, dimension), index)
+                sobol::sample_1d(self.dimension_key(SamplerKind::Sobol, dimension), index)
             }
         }
     }
@@ -363,23 +386,22 @@ impl PixelSampler {
         dimension
     }
 
-    /// The key of `dimension` in the current pixel for the family
-    /// `purpose`: everything its values depend on but the sample index.
-    fn dimension_key(&self, purpose: u64, dimension: u32) -> u64 {
-        let (x, y) = self.pixel;
-        PixelRng::for_pixel(derive_seed(self.seed, purpose + dimension as u64), x, y).next_u64()
-    }
-
-    /// The fixed pattern's key: the stratified points of one pixel, the
-    /// same for every pixel.
-    fn pattern_key(&self, dimension: u32) -> u64 {
-        mix64(derive_seed(self.seed, FIXED_PATTERN_PURPOSE) ^ mix64(dimension as u64))
+    /// The key of `dimension` for `kind` in the current pixel: everything
+    /// its values depend on but the sample index. The fixed pattern's
+    /// ignores the pixel, so every pixel gets the same points.
+    fn dimension_key(&self, kind: SamplerKind, dimension: u32) -> u64 {
+        let pixel = match kind {
+            SamplerKind::FixedPattern => 0,
+            _ => self.pixel_hash,
+        };
+        mix64(self.family_seeds[kind as usize] ^ pixel ^ mix64(dimension as u64 + 1))
     }
 }
 
 /// Two uniform numbers in `[0, 1)` from the 64-bit hash of `key` and
 /// `index`, 24 bits each (so every value is an exact `f32` below 1): the
 /// jitter of sample `index` in a dimension whose key is `key`.
+#[inline]
 fn hashed_uniforms(key: u64, index: u32) -> Vec2 {
     let bits = mix64(key ^ mix64(index as u64 ^ 0x2545_f491_4f6c_dd1d));
     let scale = 1.0 / (1u32 << 24) as f32;

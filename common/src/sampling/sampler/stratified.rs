@@ -60,6 +60,7 @@ pub(super) fn sample_1d(key: u64, index: u32, spp: u32) -> f32 {
 /// that holds `length`; values that land outside `0..length` are hashed
 /// again ("cycle walking"), so distinct indices always give distinct
 /// elements, and each key gives its own permutation.
+#[inline]
 pub(super) fn permutation_element(index: u32, length: u32, key: u32) -> u32 {
     debug_assert!(index < length);
     // All ones up to the highest bit of length - 1.
