@@ -94,10 +94,10 @@ if ! grep -E "${summary_format/whitted/soft-shadows}" "$log" > "$summary" || [[ 
 fi
 cp "$summary" book/src/generated/soft-shadows-summary.txt
 
-# The showcase, the README's first command, at the scene's own settings; its
-# summary line is included by chapter 2's "Run it" section.
+# Chapter 2's showcase, at the scene's own settings; its summary line is
+# included by chapter 2's "Run it" section.
 echo "  $images/showcase.png <- soft-shadows scenes/showcase.toml (with its summary)"
-if ! cargo run --release -q -p soft-shadows -- scenes/showcase.toml -o "$images/showcase.png" 2> "$log"; then
+if ! cargo run --release -q -p soft-shadows -- scenes/showcase.toml -o "$images/showcase.png" --stats 2> "$log"; then
     cat "$log" >&2
     exit 1
 fi
