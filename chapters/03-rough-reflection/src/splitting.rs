@@ -38,7 +38,8 @@ pub enum GlossRays {
 /// `bounce`, or `None` if the budget cannot pay for them all. The one
 /// ray's slot and the budget below it are shared equally, what rounding
 /// leaves going to the first; each carries `1 / rays` of the throughput.
-pub fn split_bounce(bounce: Bounce, rays: u32) -> Option<Vec<Bounce>> {
+/// An iterator, so that a rough hit allocates nothing.
+pub fn split_bounce(bounce: Bounce, rays: u32) -> Option<impl Iterator<Item = Bounce>> {
     let available = bounce.rays_left.checked_add(1)?;
     if rays == 0 || available < rays {
         return None;
@@ -50,9 +51,11 @@ pub fn split_bounce(bounce: Bounce, rays: u32) -> Option<Vec<Bounce>> {
         throughput: bounce.throughput / rays as f32,
         rays_left: share,
     };
-    let mut children = vec![child; rays as usize];
-    children[0].rays_left += spare - share * rays;
-    Some(children)
+    let rounding = spare - share * rays;
+    Some((0..rays).map(move |i| Bounce {
+        rays_left: if i == 0 { share + rounding } else { share },
+        ..child
+    }))
 }
 // ANCHOR_END: split_bounce
 
@@ -69,7 +72,9 @@ mod tests {
             throughput: Vec3A::splat(0.5),
             rays_left: 100,
         };
-        let children = split_bounce(bounce, 16).expect("101 rays pay for 16");
+        let children: Vec<Bounce> = split_bounce(bounce, 16)
+            .expect("101 rays pay for 16")
+            .collect();
         assert_eq!(children.len(), 16);
         let total: u32 = children.iter().map(|child| 1 + child.rays_left).sum();
         assert_eq!(total, 101, "the one ray and its budget, exactly");
@@ -81,7 +86,7 @@ mod tests {
             rays_left: 14,
             ..bounce
         };
-        assert_eq!(split_bounce(poor, 16), None);
+        assert!(split_bounce(poor, 16).is_none());
         assert!(
             split_bounce(
                 Bounce {
@@ -109,7 +114,11 @@ mod tests {
             let mut rays = 0;
             let mut next = Vec::new();
             for bounce in level {
-                for ray in split_bounce(bounce, 16).unwrap_or_else(|| vec![bounce]) {
+                let split: Vec<Bounce> = match split_bounce(bounce, 16) {
+                    Some(children) => children.collect(),
+                    None => vec![bounce],
+                };
+                for ray in split {
                     rays += 1;
                     // The ray meets the next rough mirror.
                     next.extend(ray.branches([Vec3A::ONE], &limits)[0]);

@@ -367,11 +367,6 @@ impl PixelSampler {
     }
     // ANCHOR_END: next_dimension
 
-    /// How many dimensions the current sample has drawn, the film included.
-    pub fn dimensions_drawn(&self) -> u32 {
-        self.next_dimension
-    }
-
     // ANCHOR: tracer_rng
     /// The current pixel's generator for whatever else the tracer draws at
     /// random (a stream of its own: drawing from it moves no sample).
