@@ -1,34 +1,11 @@
 //! The `soft-shadows` binary: its own flags are checked before rendering,
 //! and it renders chapter 2's scene.
 
-use std::process::Command;
+use std::path::Path;
 
 fn run(flags: &[&str]) -> (Option<i32>, String) {
-    let scene = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../scenes/soft-shadows.toml"
-    );
-    let out = std::env::temp_dir().join(format!("soft-shadows-cli-{}.png", std::process::id()));
-    let output = Command::new(env!("CARGO_BIN_EXE_soft-shadows"))
-        .args([
-            scene,
-            "-o",
-            out.to_str().unwrap(),
-            "--width",
-            "8",
-            "--height",
-            "6",
-            "--spp",
-            "1",
-        ])
-        .args(flags)
-        .output()
-        .expect("the binary runs");
-    let _ = std::fs::remove_file(&out);
-    (
-        output.status.code(),
-        String::from_utf8_lossy(&output.stderr).into_owned(),
-    )
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/soft-shadows.toml");
+    common::check::run_tiny_render(env!("CARGO_BIN_EXE_soft-shadows"), &scene, flags)
 }
 
 #[test]

@@ -18,7 +18,7 @@ fn snapshot(name: &str, scene_file: &str, flags: &[&str]) {
         .join(scene_file);
     let scene = Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
     let settings = snapshot_settings(&scene.settings);
-    let flags = parse(flags);
+    let flags: SoftShadowFlags = common::check::parse_flags("soft-shadows", flags);
     let tracer = flags.tracer(&settings).unwrap_or_else(|e| panic!("{e}"));
     let render = whitted::render_with(&tracer, &scene, &settings, Progress::Quiet);
     let header = format!(
@@ -26,15 +26,6 @@ fn snapshot(name: &str, scene_file: &str, flags: &[&str]) {
         settings.width, settings.height, settings.spp, settings.seed,
     );
     common::assert_render_snapshot!(name, header, &render.film);
-}
-
-fn parse(flags: &[&str]) -> SoftShadowFlags {
-    use clap::{Args, FromArgMatches};
-    let command = SoftShadowFlags::augment_args(clap::Command::new("soft-shadows"));
-    let matches = command
-        .try_get_matches_from(std::iter::once("soft-shadows").chain(flags.iter().copied()))
-        .unwrap_or_else(|e| panic!("{e}"));
-    SoftShadowFlags::from_arg_matches(&matches).unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]

@@ -5,7 +5,6 @@
 use common::cli::{Chapter, check_chapter};
 use common::scene::Scene;
 use std::path::Path;
-use std::process::Command;
 
 const SCENE: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -13,27 +12,8 @@ const SCENE: &str = concat!(
 );
 
 fn run(flags: &[&str]) -> (Option<i32>, String) {
-    let out = std::env::temp_dir().join(format!("rough-cli-{}.png", std::process::id()));
-    let output = Command::new(env!("CARGO_BIN_EXE_rough-reflection"))
-        .args([
-            SCENE,
-            "-o",
-            out.to_str().unwrap(),
-            "--width",
-            "8",
-            "--height",
-            "6",
-            "--spp",
-            "1",
-        ])
-        .args(flags)
-        .output()
-        .expect("the binary runs");
-    let _ = std::fs::remove_file(&out);
-    (
-        output.status.code(),
-        String::from_utf8_lossy(&output.stderr).into_owned(),
-    )
+    let binary = env!("CARGO_BIN_EXE_rough-reflection");
+    common::check::run_tiny_render(binary, Path::new(SCENE), flags)
 }
 
 #[test]

@@ -9,13 +9,17 @@
 //!   reference statistically, so that any correct implementation passes,
 //!   not only ours bit for bit, using the honest per-pixel variance of
 //!   [`render_in_batches`] (batch means).
+//! - [`run_tiny_render`] and [`parse_flags`] drive a chapter's binary and
+//!   its own flags.
 
 mod batch_means;
+mod chapter_binary;
 mod reference;
 mod settings;
 mod snapshot;
 
 pub use batch_means::{BATCHES, batch_seed, render_in_batches};
+pub use chapter_binary::{parse_flags, run_tiny_render};
 pub use reference::{
     MAX_MEAN_RELATIVE_ERROR, MAX_MEAN_Z_SQUARED, MEAN_Z_SIGMAS, MIN_Z_PASS_RATE,
     WRITE_REFERENCES_VARIABLE, Z_THRESHOLD, check_against_reference, max_mean_z,
