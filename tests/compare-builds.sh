@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Times two commits' release binaries side by side, in one run, alternating,
+# on the scenes of chapters 1 and 2: the A/B measurement behind a closing
+# note's "before/after" figures. Builds each commit in a git worktree under
+# target/compare-builds/ (nothing tracked is touched; after `cargo clean`,
+# `git worktree prune` forgets them).
+#
+#   tests/compare-builds.sh BEFORE [AFTER=HEAD] [ROUNDS=5]
+#
+# Prints every run's wall time and the binary's own summary line, then the
+# mean wall time per commit and scene. Say how loaded the machine was: the
+# script prints `uptime` before and after.
+set -euo pipefail
+repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$repo_root"
+before="$(git rev-parse --short "${1:?usage: tests/compare-builds.sh BEFORE [AFTER] [ROUNDS]}")"
+after="$(git rev-parse --short "${2:-HEAD}")"
+rounds="${3:-5}"
+work="target/compare-builds"
+mkdir -p "$work"
+
+build() {
+    local commit="$1" dir="$work/$1"
+    if [[ ! -d "$dir" ]]; then
+        git worktree add --detach -q "$dir" "$commit"
+    fi
+    (cd "$dir" && cargo build --release -q -p whitted -p soft-shadows)
+}
+build "$before"
+build "$after"
+
+uptime
+scenes=("whitted scenes/whitted.toml" "soft-shadows scenes/soft-shadows.toml")
+results="$(mktemp)"
+trap 'rm -f "$results"' EXIT
+for round in $(seq "$rounds"); do
+    for commit in "$before" "$after"; do
+        for entry in "${scenes[@]}"; do
+            read -r binary scene <<< "$entry"
+            start=$(date +%s.%N)
+            line=$("$work/$commit/target/release/$binary" "$scene" -o "$work/out.exr" --threads 2 2>&1 | tail -1)
+            end=$(date +%s.%N)
+            seconds=$(echo "$end - $start" | bc)
+            echo "$round $commit $binary $seconds | $line"
+            echo "$commit $binary $seconds" >> "$results"
+        done
+    done
+done
+uptime
+echo "mean wall time over $rounds rounds (seconds):"
+awk '{key = $1 " " $2; sum[key] += $3; n[key]++} END {for (k in sum) printf "  %s %.3f\n", k, sum[k] / n[k]}' "$results" | sort
