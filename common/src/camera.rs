@@ -77,6 +77,83 @@ impl Camera {
     // ANCHOR_END: generate_ray
 }
 
+// ANCHOR: lens
+/// The shape of a thin lens's aperture (chapter 4): `aperture` in a scene's
+/// `[camera]` table.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, clap::ValueEnum, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[value(rename_all = "snake_case")]
+pub enum ApertureShape {
+    /// A disk of radius `aperture_radius`.
+    #[default]
+    Disk,
+    /// A square of half-width `aperture_radius`, along the camera's right
+    /// and up axes.
+    Square,
+}
+
+/// A thin lens at the eye (chapter 4): sizes in metres.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ThinLens {
+    /// The aperture's shape.
+    pub aperture: ApertureShape,
+    /// The disk's radius, or the square's half-width; zero is a pinhole.
+    pub aperture_radius: f32,
+    /// Distance from the lens to the plane of focus, along the view axis.
+    pub focus_distance: f32,
+}
+
+/// The 2005 project's screen-space lens (chapter 4): a rectangle of the
+/// image plane, centred on the film position, whose points are the camera
+/// rays' origins.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ScreenLens {
+    /// The rectangle's side, in pixels of the image plane; zero is a pinhole.
+    pub size_pixels: f32,
+    /// Distance from the image plane (one unit in front of the eye) to the
+    /// focal plane, along the view axis.
+    pub focal_distance: f32,
+}
+
+/// A camera's lens (chapter 4), as a scene's `[camera]` table gives it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Lens {
+    /// A thin lens: `aperture_radius`, `focus_distance`, `aperture`.
+    Thin(ThinLens),
+    /// The 2005 project's lens: `screen_lens = { size, focal_distance }`.
+    Screen(ScreenLens),
+}
+
+impl Lens {
+    /// True if the lens has no aperture: every ray leaves from one point,
+    /// the eye, and the camera is chapter 1's pinhole.
+    pub fn is_pinhole(&self) -> bool {
+        match self {
+            Lens::Thin(thin) => thin.aperture_radius == 0.0,
+            Lens::Screen(screen) => screen.size_pixels == 0.0,
+        }
+    }
+}
+
+impl Camera {
+    /// Unit vector along the image's rows, to the right.
+    pub fn right(&self) -> Vec3A {
+        self.half_right.normalize()
+    }
+
+    /// Unit vector along the image's columns, upwards.
+    pub fn up(&self) -> Vec3A {
+        self.half_up.normalize()
+    }
+
+    /// The width of one pixel on the image plane, one unit in front of the
+    /// eye (pixels are square).
+    pub fn pixel_size(&self) -> f32 {
+        2.0 * self.half_up.length() / self.height as f32
+    }
+}
+// ANCHOR_END: lens
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -68,6 +68,26 @@ const ROWS: &[Row] = &[
         ],
         ..DEFAULT
     },
+    Row {
+        name: "lens_needs_chapter_4",
+        scene: Some(concat!(valid!(), "aperture_radius = 0.1\n")),
+        stderr: &[
+            "SCENE: the scene has depth of field",
+            "chapter 4",
+            "cargo run --release -p depth-of-field",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "zero_aperture_is_a_pinhole",
+        scene: Some(concat!(
+            valid!(),
+            "aperture_radius = 0\nfocus_distance = 3\n"
+        )),
+        code: 0,
+        writes: Some("out.png"),
+        ..DEFAULT
+    },
     // --- Rectangle lights are checked like every table, in any chapter.
     Row {
         name: "rectangle_light_edges_not_perpendicular",
@@ -474,6 +494,127 @@ const ROWS: &[Row] = &[
         // NaN.
         scene: Some("[camera]\neye = [-3e38, 0, 0]\nlook_at = [3e38, 0, 0]\nfov = 40\n"),
         stderr: &["SCENE:1:1: ", "`eye` has a component -3e38, beyond ±1e12 m"],
+        ..DEFAULT
+    },
+    // --- The lens (chapter 4): checked in every chapter.
+    Row {
+        name: "lens_negative_aperture_radius",
+        scene: Some(concat!(camera!(), "aperture_radius = -0.1\n")),
+        stderr: &[
+            "SCENE:2:1: ",
+            "[camera]: `aperture_radius` must be positive, or 0 for a pinhole, got -0.1",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_infinite_aperture_radius",
+        scene: Some(concat!(camera!(), "aperture_radius = inf\n")),
+        stderr: &[
+            "SCENE:2:1: ",
+            "`aperture_radius` must be a finite number, got inf",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_huge_aperture_radius",
+        scene: Some(concat!(camera!(), "aperture_radius = 1e13\n")),
+        stderr: &[
+            "SCENE:2:1: ",
+            "`aperture_radius` = 1e13 is larger than 1e12 m",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_zero_focus_distance",
+        scene: Some(concat!(
+            camera!(),
+            "aperture_radius = 0.1\nfocus_distance = 0\n"
+        )),
+        stderr: &["SCENE:2:1: ", "`focus_distance` must be positive, got 0"],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_nan_focus_distance",
+        scene: Some(concat!(camera!(), "focus_distance = nan\n")),
+        stderr: &[
+            "SCENE:2:1: ",
+            "`focus_distance` must be a finite number, got NaN",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_unknown_aperture",
+        scene: Some(concat!(camera!(), "aperture = \"hexagon\"\n")),
+        stderr: &[
+            "SCENE:6:12: ",
+            "unknown variant `hexagon`, expected `disk` or `square`",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_negative_screen_lens_size",
+        scene: Some(concat!(
+            camera!(),
+            "screen_lens = { size = -1, focal_distance = 2 }\n"
+        )),
+        stderr: &[
+            "SCENE:2:1: ",
+            "`screen_lens.size` is the lens's side in pixels and must lie in [0, 1e6], got -1",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_zero_screen_focal_distance",
+        scene: Some(concat!(
+            camera!(),
+            "screen_lens = { size = 16, focal_distance = 0 }\n"
+        )),
+        stderr: &[
+            "SCENE:2:1: ",
+            "`screen_lens.focal_distance` must be positive, got 0",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_screen_lens_unknown_field",
+        scene: Some(concat!(
+            camera!(),
+            "screen_lens = { size = 16, focal_plane = -2 }\n"
+        )),
+        stderr: &[
+            "SCENE:6:",
+            "unknown field `focal_plane`, expected `size` or `focal_distance`",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_screen_and_thin",
+        scene: Some(concat!(
+            camera!(),
+            "aperture_radius = 0.1\nscreen_lens = { size = 16, focal_distance = 2 }\n"
+        )),
+        stderr: &["SCENE:2:1: ", "a camera has one lens"],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_samples_not_square",
+        scene: Some(concat!("[render]\nlens_samples = 10\n", camera!())),
+        stderr: &[
+            "SCENE:1:1: ",
+            "lens_samples (--lens-samples) must be a perfect square",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_samples_not_dividing_spp",
+        scene: Some(concat!("[render]\nspp = 4\nlens_samples = 16\n", camera!())),
+        stderr: &["SCENE:1:1: ", "spp must be a multiple of lens_samples"],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_sampler_unknown",
+        scene: Some(concat!("[render]\nlens_sampler = \"halton\"\n", camera!())),
+        stderr: &["SCENE:2:16: ", "unknown variant `halton`"],
         ..DEFAULT
     },
     Row {

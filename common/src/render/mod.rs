@@ -13,8 +13,8 @@ mod settings;
 
 pub use counters::RayCounts;
 pub use settings::{
-    MAX_DEPTH, MAX_DIMENSION, MAX_PIXELS, MAX_SHADOW_RAYS, MAX_SPP, RenderSettings,
-    SoftShadowSettings,
+    MAX_DEPTH, MAX_DIMENSION, MAX_LENS_SAMPLES, MAX_PIXELS, MAX_SHADOW_RAYS, MAX_SPP,
+    RenderSettings, SoftShadowSettings, check_lens_samples,
 };
 
 use crate::film::{Film, PixelAccumulator};

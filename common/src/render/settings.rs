@@ -38,6 +38,9 @@ pub struct RenderSettings {
     pub seed: u64,
     /// Chapter 2's choices, if the scene makes them (its flags override them).
     pub soft_shadows: SoftShadowSettings,
+    /// Chapter 4's lens positions per pixel in a fixed pattern, if the
+    /// scene asks for them (`--lens-samples` overrides it).
+    pub lens_samples: Option<u32>,
 }
 
 /// The most shadow rays per visible point and light accepted.
@@ -87,6 +90,31 @@ impl SoftShadowSettings {
     }
 }
 
+/// The most lens positions per pixel accepted (chapter 4).
+pub const MAX_LENS_SAMPLES: u32 = 1 << 16;
+
+/// Checks chapter 4's fixed pattern of `lens_samples` positions per pixel
+/// against the render's `spp`: camera sample `i` takes position
+/// `i mod lens_samples`, so only a multiple of the pattern covers the lens.
+pub fn check_lens_samples(lens_samples: Option<u32>, spp: u32) -> Result<(), String> {
+    let Some(samples) = lens_samples else {
+        return Ok(());
+    };
+    if samples == 0 || samples > MAX_LENS_SAMPLES || samples.isqrt().pow(2) != samples {
+        return Err(format!(
+            "lens_samples (--lens-samples) must be a perfect square k² from 1 to \
+             {MAX_LENS_SAMPLES} (k x k cells of the lens), got {samples}"
+        ));
+    }
+    if spp % samples != 0 {
+        return Err(format!(
+            "spp must be a multiple of lens_samples (--lens-samples) so that every one of \
+             the {samples} lens positions is used equally often, got spp {spp}"
+        ));
+    }
+    Ok(())
+}
+
 impl Default for RenderSettings {
     fn default() -> Self {
         Self {
@@ -98,6 +126,7 @@ impl Default for RenderSettings {
             max_depth: 5,
             seed: 0,
             soft_shadows: SoftShadowSettings::default(),
+            lens_samples: None,
         }
     }
 }
@@ -143,7 +172,8 @@ impl RenderSettings {
                 self.max_depth
             ));
         }
-        self.soft_shadows.check()
+        self.soft_shadows.check()?;
+        check_lens_samples(self.lens_samples, self.spp)
     }
 
     /// `k` for `spp = k²` (rounded down for other values).

@@ -9,10 +9,12 @@ use super::checks::*;
 use super::description::*;
 use super::messages::shortened;
 use super::{CameraPose, Primitive, Scene, SceneError};
+use crate::camera::{Lens, ScreenLens, ThinLens};
 use crate::light::{PointLight, RectangleLight};
 use crate::material::{FresnelModel, Material, MaterialId, TextureId};
 use crate::math::Vec3A;
 use crate::render::{RenderSettings, SoftShadowSettings};
+use crate::sampling::SamplerOverrides;
 use crate::shapes::{Plane, Rectangle, Sphere, Triangle};
 use crate::texture::{Checker, ImageTexture, Texture, TextureCache};
 use std::collections::HashMap;
@@ -95,7 +97,61 @@ fn camera(description: &CameraDescription) -> Check<CameraPose> {
         look_at,
         up,
         fov_degrees: fov,
+        lens: lens(description, forward.length())?,
     })
+}
+
+/// The largest screen-space lens accepted, in pixels (chapter 4).
+const MAX_SCREEN_LENS_PIXELS: f32 = 1e6;
+
+/// The lens of `[camera]` (chapter 4), if it has one; `look_at_distance`
+/// is the default focus distance.
+fn lens(description: &CameraDescription, look_at_distance: f32) -> Check<Option<Lens>> {
+    let thin = description.aperture_radius.is_some()
+        || description.focus_distance.is_some()
+        || description.aperture.is_some();
+    match (&description.screen_lens, thin) {
+        (Some(_), true) => Err(
+            "a camera has one lens: set `screen_lens` (the 2005 project's) \
+             or the thin lens's `aperture_radius`, `focus_distance` and `aperture`, not both"
+                .into(),
+        ),
+        (Some(screen), false) => {
+            let size = finite("screen_lens.size", screen.size)?;
+            if !(0.0..=MAX_SCREEN_LENS_PIXELS).contains(&size) {
+                return Err(format!(
+                    "`screen_lens.size` is the lens's side in pixels and must lie in \
+                     [0, {MAX_SCREEN_LENS_PIXELS:e}], got {size}"
+                ));
+            }
+            Ok(Some(Lens::Screen(ScreenLens {
+                size_pixels: size,
+                focal_distance: length("screen_lens.focal_distance", screen.focal_distance)?,
+            })))
+        }
+        (None, false) => Ok(None),
+        (None, true) => {
+            let aperture_radius = match description.aperture_radius {
+                None => 0.0,
+                Some(radius) if radius == 0.0 => 0.0,
+                Some(radius) if radius < 0.0 => {
+                    return Err(format!(
+                        "`aperture_radius` must be positive, or 0 for a pinhole, got {radius}"
+                    ));
+                }
+                Some(radius) => length("aperture_radius", radius)?,
+            };
+            let focus_distance = match description.focus_distance {
+                None => look_at_distance,
+                Some(distance) => length("focus_distance", distance)?,
+            };
+            Ok(Some(Lens::Thin(ThinLens {
+                aperture: description.aperture.unwrap_or_default(),
+                aperture_radius,
+                focus_distance,
+            })))
+        }
+    }
 }
 
 fn render_settings(description: &RenderDescription) -> Check<RenderSettings> {
@@ -112,6 +168,11 @@ fn render_settings(description: &RenderDescription) -> Check<RenderSettings> {
             shadow_rays: description.shadow_rays,
             shadow_jitter: description.shadow_jitter,
         },
+        sampler_overrides: SamplerOverrides {
+            lens: description.lens_sampler,
+            ..defaults.sampler_overrides
+        },
+        lens_samples: description.lens_samples,
         ..defaults
     };
     settings.check()?;

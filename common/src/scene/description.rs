@@ -74,6 +74,11 @@ pub struct RenderDescription {
     pub shadow_rays: Option<u32>,
     /// Chapter 2: `random_jitter` (default) or `constant_jitter`.
     pub shadow_jitter: Option<crate::sampling::ShadowJitter>,
+    /// Chapter 4: lens positions per pixel in a fixed pattern, a perfect
+    /// square dividing `spp`; absent for lens points from the sampler.
+    pub lens_samples: Option<u32>,
+    /// Chapter 4: the sampler kind of the lens points, if not `sampler`.
+    pub lens_sampler: Option<crate::sampling::SamplerKind>,
 }
 
 /// `[camera]`: a pinhole camera.
@@ -90,6 +95,34 @@ pub struct CameraDescription {
     /// Vertical field of view in degrees.
     #[serde(deserialize_with = "real")]
     pub fov: f32,
+    // Chapter 4: the lens. A thin lens if any of its three fields is set,
+    // the 2005 project's lens if `screen_lens` is; a pinhole otherwise.
+    /// Chapter 4: the thin lens's aperture radius in metres (the half-width
+    /// of a square aperture); absent or 0 for a pinhole.
+    #[serde(default, deserialize_with = "optional_real")]
+    pub aperture_radius: Option<f32>,
+    /// Chapter 4: distance in metres from the lens to the plane of focus,
+    /// along the view axis; default the distance from `eye` to `look_at`.
+    #[serde(default, deserialize_with = "optional_real")]
+    pub focus_distance: Option<f32>,
+    /// Chapter 4: the aperture's shape, `disk` (default) or `square`.
+    pub aperture: Option<crate::camera::ApertureShape>,
+    /// Chapter 4: the 2005 project's screen-space lens instead of a thin one.
+    pub screen_lens: Option<ScreenLensDescription>,
+}
+
+/// `screen_lens = { size = .., focal_distance = .. }` in `[camera]`
+/// (chapter 4): the 2005 project's lens.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScreenLensDescription {
+    /// The lens's side in pixels of the image plane.
+    #[serde(deserialize_with = "real")]
+    pub size: f32,
+    /// Distance from the image plane (one unit in front of the eye) to the
+    /// focal plane; the 2005 project's "focal plane = -2.0" is 2.
+    #[serde(deserialize_with = "real")]
+    pub focal_distance: f32,
 }
 
 /// `[materials.NAME]`: every lobe is off unless named.

@@ -18,6 +18,8 @@ pub enum SceneFeature {
     /// A finite `mirror_exponent` or `transmission_exponent`: rough
     /// reflection or refraction.
     RoughReflection,
+    /// A lens with a non-zero aperture in `[camera]`: depth of field.
+    DepthOfField,
 }
 
 impl SceneFeature {
@@ -26,6 +28,7 @@ impl SceneFeature {
         match self {
             SceneFeature::RectangleLights => 2,
             SceneFeature::RoughReflection => 3,
+            SceneFeature::DepthOfField => 4,
         }
     }
 
@@ -34,6 +37,7 @@ impl SceneFeature {
         match self {
             SceneFeature::RectangleLights => "soft-shadows",
             SceneFeature::RoughReflection => "rough-reflection",
+            SceneFeature::DepthOfField => "depth-of-field",
         }
     }
 }
@@ -44,6 +48,9 @@ impl fmt::Display for SceneFeature {
             SceneFeature::RectangleLights => "rectangle lights ([[rectangle_lights]])",
             SceneFeature::RoughReflection => {
                 "rough reflection or refraction (a finite `mirror_exponent` or `transmission_exponent`)"
+            }
+            SceneFeature::DepthOfField => {
+                "depth of field (a lens in [camera]: `aperture_radius` or `screen_lens`)"
             }
         })
     }
@@ -58,6 +65,9 @@ impl Scene {
         }
         if self.materials.iter().any(|material| material.is_rough()) {
             features.push(SceneFeature::RoughReflection);
+        }
+        if self.camera.lens.is_some_and(|lens| !lens.is_pinhole()) {
+            features.push(SceneFeature::DepthOfField);
         }
         features
     }

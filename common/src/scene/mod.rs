@@ -56,6 +56,8 @@ pub struct CameraPose {
     pub up: Vec3A,
     /// Vertical field of view in degrees.
     pub fov_degrees: f32,
+    /// The lens (chapter 4); none for a pinhole.
+    pub lens: Option<crate::camera::Lens>,
 }
 
 /// A hit on a scene surface.

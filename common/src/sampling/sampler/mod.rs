@@ -375,6 +375,13 @@ impl PixelSampler {
     }
     // ANCHOR_END: tracer_rng
 
+    /// The index of the current sample in its pixel, `0` to `spp − 1`: for
+    /// a fixed pattern that a tracer cycles through by sample (chapter 4's
+    /// lens positions).
+    pub fn sample_index(&self) -> u32 {
+        self.index
+    }
+
     fn take_dimension(&mut self) -> u32 {
         let dimension = self.next_dimension;
         self.next_dimension += 1;
