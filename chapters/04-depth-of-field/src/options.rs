@@ -24,10 +24,10 @@ pub struct DepthOfFieldFlags {
     #[arg(long, value_enum)]
     pub lens_sampler: Option<SamplerKind>,
     /// Thin-lens aperture radius in metres (0 is a pinhole); replaces the scene's lens by a thin lens.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub aperture_radius: Option<f32>,
     /// Thin-lens distance to the plane of focus in metres, along the view axis; replaces the scene's lens by a thin lens.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub focus_distance: Option<f32>,
     /// Thin-lens aperture shape; replaces the scene's lens by a thin lens.
     #[arg(long, value_enum)]

@@ -95,6 +95,7 @@ fn check(depth: f32, lens_toml: &str, shape: ApertureShape, blur: f32) {
     };
     for (axis, second_moment) in [("x", xx), ("y", yy)] {
         let measured = (per_unit * (second_moment - own).max(0.0)).sqrt();
+        println!("{lens_toml:?} depth {depth}: {axis} {measured:.2} px, formula {blur:.2} px");
         assert!(
             (measured - blur).abs() <= 1.0,
             "{lens_toml} at depth {depth}: blur along {axis} {measured:.2} px, formula {blur:.2} px"
