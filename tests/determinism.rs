@@ -7,6 +7,7 @@ use common::image_io::{ImageFormat, encode_linear_image};
 use common::render::{Progress, Render, RenderSettings};
 use common::sampling::{SamplerKind, ShadowJitter, ShadowPattern};
 use common::scene::Scene;
+use depth_of_field::{DepthOfField, LensSamples};
 use rough_reflection::{GlossEstimator, GlossRays, RoughReflection};
 use soft_shadows::{Estimator, LightSampling, SoftShadows};
 use std::path::Path;
@@ -75,6 +76,8 @@ fn one_and_two_threads_give_identical_bytes_for_every_chapter_and_strategy() {
             ("whitted", scene("whitted.toml")),
             ("soft", scene("soft-shadows.toml")),
             ("rough", scene("rough-reflection.toml")),
+            ("lens", scene("depth-of-field.toml")),
+            ("screen lens", scene("dof-seed-128.toml")),
         ] {
             let settings = RenderSettings {
                 width: 48,
@@ -107,6 +110,29 @@ fn one_and_two_threads_give_identical_bytes_for_every_chapter_and_strategy() {
             let rough = scene.required_chapter() == 3;
             for tracer in rough_reflection_tracers().into_iter().filter(|_| rough) {
                 let label = format!("rough-reflection {tracer:?}");
+                let (scene, settings) = (&scene, &settings);
+                renders.push((
+                    label,
+                    Box::new(move || {
+                        whitted::render_with(&tracer, scene, settings, Progress::Quiet)
+                    }),
+                ));
+            }
+            // Chapter 4's differ only through a lens: from the sampler, and
+            // the fixed pattern of 4 positions per pixel.
+            let lens = scene.required_chapter() == 4;
+            for lens_samples in [
+                LensSamples::Sampler,
+                LensSamples::Pattern { strata_per_axis: 2 },
+            ]
+            .into_iter()
+            .filter(|_| lens)
+            {
+                let tracer = DepthOfField {
+                    lens_samples,
+                    ..DepthOfField::default()
+                };
+                let label = format!("depth-of-field {lens_samples:?}");
                 let (scene, settings) = (&scene, &settings);
                 renders.push((
                     label,

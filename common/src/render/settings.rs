@@ -106,7 +106,7 @@ pub fn check_lens_samples(lens_samples: Option<u32>, spp: u32) -> Result<(), Str
              {MAX_LENS_SAMPLES} (k x k cells of the lens), got {samples}"
         ));
     }
-    if spp % samples != 0 {
+    if !spp.is_multiple_of(samples) {
         return Err(format!(
             "spp must be a multiple of lens_samples (--lens-samples) so that every one of \
              the {samples} lens positions is used equally often, got spp {spp}"

@@ -132,8 +132,8 @@ fn lens(description: &CameraDescription, look_at_distance: f32) -> Check<Option<
         (None, false) => Ok(None),
         (None, true) => {
             let aperture_radius = match description.aperture_radius {
-                None => 0.0,
-                Some(radius) if radius == 0.0 => 0.0,
+                // (The pattern matches -0 too.)
+                None | Some(0.0) => 0.0,
                 Some(radius) if radius < 0.0 => {
                     return Err(format!(
                         "`aperture_radius` must be positive, or 0 for a pinhole, got {radius}"
@@ -173,7 +173,6 @@ fn render_settings(description: &RenderDescription) -> Check<RenderSettings> {
             ..defaults.sampler_overrides
         },
         lens_samples: description.lens_samples,
-        ..defaults
     };
     settings.check()?;
     Ok(settings)

@@ -1,0 +1,100 @@
+//! The tolerant reference tests of chapter 4 (see `common::check`):
+//!
+//! - the showcase scene, with lens points from the sampler and with the
+//!   2005 project's 16 fixed lens positions per pixel, against one
+//!   converged 4096-spp reference: both estimate the same thin-lens image;
+//! - the plane of focus: a textured wall on the plane of focus, filling
+//!   the view, is as sharp through a wide lens as through the pinhole
+//!   (chapter 1's render is the reference). The wall is diffuse, so what it
+//!   sends towards every point of the lens is the same.
+//!
+//! Regenerate the references with
+//! `DRT_WRITE_REFERENCES=1 cargo test -p depth-of-field --test reference`.
+
+use common::check::{check_against_reference, reference_test_settings};
+use common::render::Progress;
+use common::scene::Scene;
+use depth_of_field::{DepthOfField, LensSamples};
+use std::path::Path;
+
+fn scene_file(name: &str) -> Scene {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenes")
+        .join(name);
+    Scene::load(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn check(
+    name: &str,
+    scene: &Scene,
+    tracer: &DepthOfField,
+    reference: impl FnOnce() -> common::film::Film,
+    label: &str,
+) {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let (settings, _) = reference_test_settings(&scene.settings);
+    let render = whitted::render_with(tracer, scene, &settings, Progress::Quiet);
+    let result = check_against_reference(
+        name,
+        &render.film,
+        &manifest.join("tests/references"),
+        &Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("reference-failures-{label}")),
+        reference,
+    );
+    match result {
+        Ok(report) => println!("{label}: {report}"),
+        Err(report) => panic!("{label}: {report}"),
+    }
+}
+
+fn showcase(tracer: &DepthOfField, label: &str) {
+    let scene = scene_file("depth-of-field.toml");
+    let (_, reference_settings) = reference_test_settings(&scene.settings);
+    let reference = || depth_of_field::render(&scene, &reference_settings, Progress::Quiet).film;
+    check("depth-of-field", &scene, tracer, reference, label);
+}
+
+#[test]
+fn lens_points_from_the_sampler_match_the_reference() {
+    showcase(&DepthOfField::default(), "sampler");
+}
+
+#[test]
+fn sixteen_fixed_lens_positions_match_the_reference() {
+    let tracer = DepthOfField {
+        lens_samples: LensSamples::Pattern { strata_per_axis: 4 },
+        ..DepthOfField::default()
+    };
+    showcase(&tracer, "16-lens-positions");
+}
+
+// ANCHOR: plane_of_focus
+/// A checkered wall 4 m away, facing the camera: on the plane of focus of
+/// a lens of 25 cm radius, it must match chapter 1's pinhole render.
+#[test]
+fn the_plane_of_focus_is_as_sharp_as_the_pinhole() {
+    let wall = "[textures.checks]\n\
+        checker = { even = [0.9, 0.85, 0.8], odd = [0.1, 0.15, 0.3], frequency = 4.0 }\n\
+        [materials.wall]\nalbedo_texture = \"checks\"\n\
+        [[rectangles]]\ncorner = [-10, -10, -4]\nedge_u = [20, 0, 0]\nedge_v = [0, 20, 0]\n\
+        material = \"wall\"\n\
+        [[point_lights]]\nposition = [1, 2, 0]\nintensity = 20\n\
+        [camera]\neye = [0, 0, 0]\nlook_at = [0, 0, -4]\nfov = 50\n";
+    let pinhole = Scene::parse(wall, Path::new("wall.toml")).unwrap_or_else(|e| panic!("{e}"));
+    let with_lens = Scene::parse(
+        &format!("{wall}aperture_radius = 0.25\nfocus_distance = 4\n"),
+        Path::new("wall-lens.toml"),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(with_lens.required_chapter(), 4, "the lens must be open");
+    let (_, reference_settings) = reference_test_settings(&pinhole.settings);
+    let reference = || whitted::render(&pinhole, &reference_settings, Progress::Quiet).film;
+    check(
+        "plane-of-focus",
+        &with_lens,
+        &DepthOfField::default(),
+        reference,
+        "plane-of-focus",
+    );
+}
+// ANCHOR_END: plane_of_focus
