@@ -173,6 +173,69 @@ fn chapter_3_gloss() -> Vec<ChapterStrategy> {
         .collect()
 }
 
+/// The chapter-4 strategies: where the lens points come from, the
+/// sampler's lens dimension of each kind (the rest of the path stratified)
+/// or the 2005 project's fixed pattern of 16 positions (at spp a multiple
+/// of 16).
+fn chapter_4_lens() -> Vec<ChapterStrategy> {
+    use common::sampling::SamplerOverrides;
+    use depth_of_field::{DepthOfField, LensSamples};
+    let lens_kind = |kind| SamplerOverrides {
+        lens: Some(kind),
+        ..SamplerOverrides::NONE
+    };
+    let strategies: [(&str, SamplerOverrides, LensSamples); 4] = [
+        (
+            "stratified lens points",
+            SamplerOverrides::NONE,
+            LensSamples::Sampler,
+        ),
+        (
+            "sobol lens points",
+            lens_kind(SamplerKind::Sobol),
+            LensSamples::Sampler,
+        ),
+        (
+            "independent lens points",
+            lens_kind(SamplerKind::Independent),
+            LensSamples::Sampler,
+        ),
+        (
+            "16 fixed positions (2005)",
+            SamplerOverrides::NONE,
+            LensSamples::Pattern { strata_per_axis: 4 },
+        ),
+    ];
+    strategies
+        .into_iter()
+        .map(|(name, overrides, lens_samples)| ChapterStrategy {
+            strategy: Strategy::new(name, move |scene, settings| {
+                let tracer = DepthOfField {
+                    lens_samples,
+                    ..DepthOfField::default()
+                };
+                let settings = RenderSettings {
+                    sampler_overrides: overrides,
+                    ..*settings
+                };
+                whitted::render_with(&tracer, scene, &settings, Progress::Quiet)
+            }),
+            accepts: Box::new(move |settings| {
+                let lens_samples = match lens_samples {
+                    LensSamples::Sampler => None,
+                    LensSamples::Pattern { strata_per_axis } => Some(strata_per_axis.pow(2)),
+                };
+                RenderSettings {
+                    sampler_overrides: overrides,
+                    lens_samples,
+                    ..*settings
+                }
+                .check()
+            }),
+        })
+        .collect()
+}
+
 /// Every chapter with a report.
 pub fn all() -> Vec<Chapter> {
     vec![
@@ -208,6 +271,15 @@ pub fn all() -> Vec<Chapter> {
             size: (160, 120),
             reference: |scene, settings| rough_reflection::render(scene, settings, Progress::Quiet),
             strategies: chapter_3_gloss,
+        },
+        Chapter {
+            number: 4,
+            name: "chapter-4-depth-of-field",
+            title: "Chapter 4: depth-of-field error by source of lens points",
+            scene: "scenes/depth-of-field.toml",
+            size: (160, 120),
+            reference: |scene, settings| depth_of_field::render(scene, settings, Progress::Quiet),
+            strategies: chapter_4_lens,
         },
     ]
 }

@@ -49,6 +49,7 @@ pub fn thin_lens_ray(camera: &Camera, lens: &ThinLens, film: Vec2, u: Vec2) -> R
 }
 // ANCHOR_END: thin_lens_ray
 
+// ANCHOR: circle_of_confusion
 /// The diameter, in pixels, of the circle of confusion of a point at depth
 /// `depth` (metres along the view axis), as seen through `lens` by
 /// `camera`: on the image plane at unit distance a lens of diameter
@@ -58,6 +59,7 @@ pub fn circle_of_confusion_pixels(camera: &Camera, lens: &ThinLens, depth: f32) 
     let diameter = 2.0 * lens.aperture_radius;
     diameter * (depth - focus).abs() / (depth * focus) / camera.pixel_size()
 }
+// ANCHOR_END: circle_of_confusion
 
 /// Where on the lens (in the lens's coordinates) a ray leaves from: its
 /// origin's offset from the eye along the camera's right and up axes.

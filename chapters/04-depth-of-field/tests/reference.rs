@@ -11,6 +11,7 @@
 //! Regenerate the references with
 //! `DRT_WRITE_REFERENCES=1 cargo test -p depth-of-field --test reference`.
 
+use common::camera::{ApertureShape, Lens, ScreenLens, ThinLens};
 use common::check::{check_against_reference, reference_test_settings};
 use common::render::Progress;
 use common::scene::Scene;
@@ -98,3 +99,41 @@ fn the_plane_of_focus_is_as_sharp_as_the_pinhole() {
     );
 }
 // ANCHOR_END: plane_of_focus
+
+// ANCHOR: screen_lens_equivalence
+/// The 2005 project's lens, `s` wide on the image plane and focused
+/// `z_f − 1` beyond it, sends the rays of a film position along the same
+/// lines as a square thin lens of half-width `s z_f / (2 (z_f − 1))` at the
+/// eye focused at `z_f`, only starting them on the image plane: with
+/// nothing nearer than the image plane, the two images agree.
+#[test]
+fn the_2005_lens_is_a_square_thin_lens_whose_rays_start_on_the_image_plane() {
+    let mut screen = scene_file("dof-seed-128.toml");
+    let (settings, reference_settings) = reference_test_settings(&screen.settings);
+    // 128 pixels of the scene's 240-pixel-high image: the same size on the
+    // image plane at the test's height.
+    let size_pixels = 128.0 * settings.height as f32 / 240.0;
+    let focal_distance = 2.0;
+    screen.camera.lens = Some(Lens::Screen(ScreenLens {
+        size_pixels,
+        focal_distance,
+    }));
+    let camera = screen.camera(settings.width, settings.height);
+    let side = size_pixels * camera.pixel_size();
+    let focus = 1.0 + focal_distance;
+    let mut thin = screen.clone();
+    thin.camera.lens = Some(Lens::Thin(ThinLens {
+        aperture: ApertureShape::Square,
+        aperture_radius: side * focus / (2.0 * (focus - 1.0)),
+        focus_distance: focus,
+    }));
+    let reference = || depth_of_field::render(&thin, &reference_settings, Progress::Quiet).film;
+    check(
+        "screen-lens-as-thin-lens",
+        &screen,
+        &DepthOfField::default(),
+        reference,
+        "screen-lens",
+    );
+}
+// ANCHOR_END: screen_lens_equivalence
