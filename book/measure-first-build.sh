@@ -13,7 +13,7 @@ git clone -q "$repo_root" "$clone"
 cd "$clone"
 uptime
 start=$(date +%s.%N)
-cargo run -q -p rough-reflection -- scenes/rough-reflection.toml -o target/rough-reflection.png 2>&1 | tail -1
+cargo run -q -p depth-of-field -- scenes/depth-of-field.toml -o target/depth-of-field.png 2>&1 | tail -1
 middle=$(date +%s.%N)
 cargo test -q --workspace 2>&1 | grep -E "^test result" | awk '{p += $4; f += $6} END {print p " passed, " f " failed"}'
 end=$(date +%s.%N)

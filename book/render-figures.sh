@@ -20,7 +20,7 @@ images=book/src/images
 mkdir -p "$images"
 
 echo "building the chapter binaries and the figure tools (release)..."
-cargo build --release -q -p whitted -p soft-shadows -p rough-reflection -p reference-tests
+cargo build --release -q -p whitted -p soft-shadows -p rough-reflection -p depth-of-field -p reference-tests
 
 # render CHAPTER SCENE OUTPUT [FLAGS...]: one figure, with the chapter's binary.
 render() {
@@ -151,6 +151,30 @@ for scene in scenes/rough-seed-*.toml; do
     name="$(basename "$scene" .toml)"
     render rough-reflection "$scene" "$images/$name.png" --gloss-estimator seed --gloss-rays 16
 done
+
+echo "rendering chapter 4 figures..."
+# The chapter's title image, keeping its summary line as for chapters 1 to 3.
+echo "  $images/depth-of-field-title.png <- depth-of-field scenes/depth-of-field.toml (with its summary)"
+if ! cargo run --release -q -p depth-of-field -- scenes/depth-of-field.toml \
+    -o "$images/depth-of-field-title.png" --width 640 --height 480 --stats 2> "$log"; then
+    cat "$log" >&2
+    exit 1
+fi
+if ! grep -E "${summary_format/whitted/depth-of-field}" "$log" > "$summary" || [[ "$(wc -l < "$summary")" -ne 1 ]]; then
+    echo "render-figures: the depth-of-field binary printed no single summary line in the expected format:" >&2
+    cat "$log" >&2
+    exit 1
+fi
+cp "$summary" book/src/generated/depth-of-field-summary.txt
+
+# The square aperture of the same half-width.
+render depth-of-field scenes/depth-of-field.toml "$images/depth-of-field-square.png" --aperture square
+# The 2005 project's two images (commands from the scenes' headers), and the
+# first at twice the resolution: its lens is in pixels.
+render depth-of-field scenes/dof-seed-128.toml "$images/dof-seed-128.png" --lens-samples 16
+render depth-of-field scenes/dof-seed-160.toml "$images/dof-seed-160.png" --lens-samples 16
+render depth-of-field scenes/dof-seed-128.toml "$images/dof-seed-128-640.png" --lens-samples 16 \
+    --width 640 --height 480
 
 # The sampling appendix: where each sampler puts one pixel's samples.
 echo "drawing the samplers' point sets..."
