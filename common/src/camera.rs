@@ -1,4 +1,6 @@
-//! The pinhole camera (chapter 1; chapter 4 gives it a lens).
+//! The pinhole camera (chapter 1), and the lens a scene may give it
+//! (chapter 4: [`Lens`], read from `[camera]`; chapter 4's crate turns it
+//! into camera rays).
 //!
 //! The camera is placed with `eye`, `look_at` and `up`, and its vertical
 //! field of view sets the image plane's height at unit distance. Film
