@@ -281,5 +281,14 @@ pub fn all() -> Vec<Chapter> {
             reference: |scene, settings| depth_of_field::render(scene, settings, Progress::Quiet),
             strategies: chapter_4_lens,
         },
+        Chapter {
+            number: 4,
+            name: "chapter-4-dof-seed-128",
+            title: "Chapter 4, the 2005 project's 128-pixel lens: error by source of lens points",
+            scene: "scenes/dof-seed-128.toml",
+            size: (160, 120),
+            reference: |scene, settings| depth_of_field::render(scene, settings, Progress::Quiet),
+            strategies: chapter_4_lens,
+        },
     ]
 }
