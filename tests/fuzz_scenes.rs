@@ -4,8 +4,8 @@
 //! every scene file in `scenes/` is mutated (bit flips, extreme numbers,
 //! swapped, duplicated or deleted lines, truncations, stray characters),
 //! each mutant goes through the scene loader, and each one that loads is
-//! rendered at 4x4 pixels, 1 sample, by chapter 2's tracer (which renders
-//! every effect of chapters 1 and 2). The promise checked: no panic, no NaN
+//! rendered at 4x4 pixels, 1 sample, by chapter 4's tracer (which renders
+//! every effect of chapters 1 to 4, the lens's mutated fields included). The promise checked: no panic, no NaN
 //! or infinite pixel, a short located error for what does not load, and
 //! bounded time.
 //!
@@ -205,7 +205,7 @@ fn check(bytes: &[u8], path: &Path) -> Result<bool, String> {
         .check()
         .map_err(|e| format!("tiny settings refused: {e}"))?;
     let render = catch_unwind(AssertUnwindSafe(|| {
-        soft_shadows::render(&scene, &settings, Progress::Quiet)
+        depth_of_field::render(&scene, &settings, Progress::Quiet)
     }))
     .map_err(|_| "the renderer panicked".to_string())?;
     if let Some(pixel) = render.film.pixels.iter().find(|p| !p.is_finite()) {
