@@ -79,3 +79,68 @@ impl LensOverride {
         }))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use common::camera::ScreenLens;
+    use common::math::Vec3A;
+
+    fn pose(lens: Option<Lens>) -> CameraPose {
+        CameraPose {
+            eye: Vec3A::new(0.0, 1.0, -5.0),
+            look_at: Vec3A::new(0.0, 1.0, 1.0),
+            up: Vec3A::Y,
+            fov_degrees: 40.0,
+            lens,
+        }
+    }
+
+    #[test]
+    fn no_override_keeps_the_scenes_lens() {
+        let screen = Some(Lens::Screen(ScreenLens {
+            size_pixels: 16.0,
+            focal_distance: 2.0,
+        }));
+        for lens in [None, screen] {
+            assert_eq!(LensOverride::default().lens(&pose(lens)), lens);
+        }
+    }
+
+    #[test]
+    fn an_override_makes_a_thin_lens_from_the_flags_and_the_scenes_thin_lens() {
+        let radius = LensOverride {
+            aperture_radius: Some(0.1),
+            ..LensOverride::default()
+        };
+        // Without a thin lens in the scene: focused on look_at, 6 m away.
+        let expected = ThinLens {
+            aperture: ApertureShape::Disk,
+            aperture_radius: 0.1,
+            focus_distance: 6.0,
+        };
+        assert_eq!(radius.lens(&pose(None)), Some(Lens::Thin(expected)));
+        let screen = Some(Lens::Screen(ScreenLens {
+            size_pixels: 16.0,
+            focal_distance: 2.0,
+        }));
+        assert_eq!(radius.lens(&pose(screen)), Some(Lens::Thin(expected)));
+        // With one: each field the flags leave alone is the scene's.
+        let scene = ThinLens {
+            aperture: ApertureShape::Square,
+            aperture_radius: 0.3,
+            focus_distance: 2.0,
+        };
+        let focus = LensOverride {
+            focus_distance: Some(9.0),
+            ..LensOverride::default()
+        };
+        assert_eq!(
+            focus.lens(&pose(Some(Lens::Thin(scene)))),
+            Some(Lens::Thin(ThinLens {
+                focus_distance: 9.0,
+                ..scene
+            }))
+        );
+    }
+}
