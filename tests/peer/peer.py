@@ -1,0 +1,270 @@
+#!/usr/bin/env python3
+"""Time to equal error against Mitsuba 3, on the same machine, in one run.
+
+Translates a chapter-2 scene into Mitsuba's scene dict (`translate.py`),
+renders one converged image with each renderer and checks that the two agree
+(the test of the translation), takes their mean as the reference, then times
+Mitsuba's `direct` integrator at 16 and 256 spp and our `soft-shadows` binary
+at a ladder of spp in several configurations, interleaved, for a few seeds.
+For each configuration it prints the time ours takes to reach Mitsuba's
+16-spp and 256-spp RMSE (log-log interpolation between the two rungs that
+bracket it) as a ratio to Mitsuba's time: below 1 is faster. Times are render
+time only on both sides: our binary's own summary line, and mi.render after a
+warm-up render that compiles Mitsuba's kernels.
+
+Install once:  tests/peer/install.sh
+Run:           python3 tests/peer/peer.py            (writes target/peer/)
+For the book:  python3 tests/peer/peer.py --book     (writes book/src/reports/)
+"""
+
+import argparse
+import math
+import os
+import re
+import statistics
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import translate  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+#: Our configurations: a name for the table and the flags it adds.
+CONFIGURATIONS = [
+    ("default (solid angle, stratified)", []),
+    ("`--sampler sobol`", ["--sampler", "sobol"]),
+    ("`--light-sampling area`", ["--light-sampling", "area"]),
+    ("area, `--sampler sobol`", ["--light-sampling", "area", "--sampler", "sobol"]),
+]
+#: Our spp ladder (perfect squares, for the stratified sampler).
+OUR_SPP = [4, 16, 64, 256, 1024]
+#: The spp at which Mitsuba sets the targets.
+TARGET_SPP = [16, 256]
+
+
+def parse_arguments():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--scene", default="scenes/soft-shadows.toml")
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--seeds", type=int, default=3, help="renders per point; the median counts")
+    parser.add_argument(
+        "--reference-spp", type=int, default=2304, help="spp of each of the two halves of a converged image"
+    )
+    parser.add_argument("--width", type=int, help="override the scene's width")
+    parser.add_argument("--height", type=int, help="override the scene's height")
+    parser.add_argument(
+        "--mitsuba-integrator",
+        choices=["default", "light-only"],
+        default="default",
+        help="Mitsuba's `direct` as it ships (one light and one BSDF sample, MIS) "
+        "or light samples only, as ours",
+    )
+    parser.add_argument(
+        "--check-only", action="store_true", help="stop after the translation's check"
+    )
+    parser.add_argument("--binary", help="our soft-shadows binary (default: build it with cargo)")
+    parser.add_argument("--out", default="target/peer", help="output directory")
+    parser.add_argument(
+        "--book", action="store_true", help="write the table to book/src/reports/ instead"
+    )
+    return parser.parse_args()
+
+
+class Mitsuba:
+    """Mitsuba 3 on its LLVM backend, with a given number of threads."""
+
+    def __init__(self, threads, integrator):
+        import drjit
+        import mitsuba
+
+        mitsuba.set_variant("llvm_ad_rgb")
+        drjit.set_thread_count(threads)
+        self.mi, self.dr = mitsuba, drjit
+        self.integrator = {"type": "direct"}
+        if integrator == "light-only":
+            self.integrator.update(emitter_samples=1, bsdf_samples=0)
+        self.loaded = {}
+
+    def scene(self, description, width, height, spp):
+        key = (width, height, spp)
+        if key not in self.loaded:
+            scene_dict = translate.translate(
+                self.mi, description, width, height, spp, 0, self.integrator
+            )
+            self.loaded[key] = self.mi.load_dict(scene_dict)
+            # A warm-up render compiles and caches the kernels.
+            self.dr.eval(self.mi.render(self.loaded[key], spp=spp, seed=999_999))
+        return self.loaded[key]
+
+    def render(self, description, width, height, spp, seed):
+        """The image as a flat drjit array and the render time in seconds."""
+        scene = self.scene(description, width, height, spp)
+        start = time.perf_counter()
+        image = self.mi.render(scene, spp=spp, seed=seed)
+        self.dr.eval(image)
+        self.dr.sync_thread()
+        seconds = time.perf_counter() - start
+        return self.dr.ravel(image), seconds
+
+    def read_exr(self, path):
+        """A linear EXR as a flat drjit array, in the order of `render`."""
+        bitmap = self.mi.Bitmap(path).convert(
+            self.mi.Bitmap.PixelFormat.RGB, self.mi.Struct.Type.Float32, False
+        )
+        return self.dr.ravel(self.mi.TensorXf(bitmap))
+
+    def rmse(self, image, reference):
+        """The root mean squared difference over all pixels and channels."""
+        return self.dr.sqrt(self.dr.mean(self.dr.square(image - reference)))[0]
+
+    def channel_means(self, image):
+        """The mean of each of the interleaved R, G and B channels."""
+        dr = self.dr
+        means = []
+        for channel in range(3):
+            indices = dr.arange(self.mi.UInt32, channel, dr.width(image), 3)
+            means.append(dr.mean(dr.gather(type(image), image, indices))[0])
+        return means
+
+
+class Ours:
+    """Our chapter-2 binary; each render writes a linear EXR."""
+
+    SUMMARY = re.compile(r" in ([0-9.]+) s,")
+
+    def __init__(self, binary, scene_path, threads, width, height, out):
+        self.binary, self.scene_path, self.threads = binary, scene_path, threads
+        self.size = ["--width", str(width), "--height", str(height)]
+        self.exr = os.path.join(out, "ours.exr")
+
+    def render(self, mitsuba, flags, spp, seed):
+        """The image (read by `mitsuba`) and the render time our binary reports."""
+        command = [self.binary, self.scene_path, "-o", self.exr, "--threads", str(self.threads),
+                   "--spp", str(spp), "--seed", str(seed), *self.size, *flags]
+        output = subprocess.run(command, check=True, capture_output=True, text=True)
+        seconds = float(self.SUMMARY.search(output.stderr + output.stdout).group(1))
+        return mitsuba.read_exr(self.exr), seconds
+
+
+def time_to_reach(points, target):
+    """The time at which the log-log line through (time, rmse) points reaches
+    `target`, between the two points that bracket it, or from the last two if
+    none does (then marked as extrapolated)."""
+    points = sorted(points)
+
+    def at(a, b):
+        (t0, e0), (t1, e1) = a, b
+        slope = (math.log(t1) - math.log(t0)) / (math.log(e1) - math.log(e0))
+        return math.exp(math.log(t0) + slope * (math.log(target) - math.log(e0)))
+
+    for a, b in zip(points, points[1:]):
+        if a[1] >= target >= b[1]:
+            return at(a, b), False
+    pair = points[:2] if target > points[0][1] else points[-2:]
+    return at(*pair), True
+
+
+def main():
+    args = parse_arguments()
+    os.chdir(ROOT)
+    out = "book/src/reports" if args.book else args.out
+    os.makedirs(args.out, exist_ok=True)
+    os.makedirs(out, exist_ok=True)
+    description = translate.load(args.scene)
+    render_table = description.get("render", {})
+    width = args.width or render_table.get("width", 320)
+    height = args.height or render_table.get("height", 240)
+    binary = args.binary
+    if binary is None:
+        subprocess.run(["cargo", "build", "--release", "-q", "-p", "soft-shadows"], check=True)
+        binary = "target/release/soft-shadows"
+    mitsuba = Mitsuba(args.threads, args.mitsuba_integrator)
+    ours = Ours(binary, args.scene, args.threads, width, height, args.out)
+    load_before = os.getloadavg()[0]
+
+    # The translation's test: the two converged images agree. Each is the
+    # mean of two independent halves, whose difference measures its noise.
+    halves = []
+    for seed in (1_000_001, 1_000_002):
+        ours_half, _ = ours.render(mitsuba, [], args.reference_spp, seed)
+        theirs_half, _ = mitsuba.render(description, width, height, args.reference_spp, seed)
+        halves.append((ours_half, theirs_half))
+    (ours_a, theirs_a), (ours_b, theirs_b) = halves
+    ours_converged, theirs_converged = 0.5 * (ours_a + ours_b), 0.5 * (theirs_a + theirs_b)
+    reference = 0.5 * (ours_converged + theirs_converged)
+    means = (mitsuba.channel_means(ours_converged), mitsuba.channel_means(theirs_converged))
+    mean_error = max(abs(a / b - 1) for a, b in zip(*means))
+    # E|a - b|² = 4 σ² for the mean (a + b) / 2 of variance σ² per pixel; the
+    # two converged images differ by their noises alone, σ_ours² + σ_theirs²,
+    # unless the scenes differ.
+    noise = (mitsuba.rmse(ours_a, ours_b) ** 2 + mitsuba.rmse(theirs_a, theirs_b) ** 2) / 4
+    excess = mitsuba.rmse(ours_converged, theirs_converged) ** 2 / noise
+    print(f"converged images: channel means within {100 * mean_error:.4f}%, "
+          f"squared difference {excess:.3f} x their noise", file=sys.stderr)
+    if mean_error > 0.002 or excess > 1.2:
+        sys.exit("the converged images disagree: the translation is wrong")
+    if args.check_only:
+        return
+
+    # Interleaved: every seed renders every point of both renderers in turn.
+    mitsuba_runs = {spp: [] for spp in TARGET_SPP}
+    our_runs = {(name, spp): [] for name, _ in CONFIGURATIONS for spp in OUR_SPP}
+    for seed in range(args.seeds):
+        for spp in OUR_SPP:
+            if spp in TARGET_SPP:
+                image, seconds = mitsuba.render(description, width, height, spp, seed)
+                mitsuba_runs[spp].append((seconds, mitsuba.rmse(image, reference)))
+            for name, flags in CONFIGURATIONS:
+                image, seconds = ours.render(mitsuba, flags, spp, seed)
+                our_runs[name, spp].append((seconds, mitsuba.rmse(image, reference)))
+            print(f"seed {seed}, {spp} spp done", file=sys.stderr)
+    load_after = os.getloadavg()[0]
+
+    def median(runs):
+        return statistics.median(t for t, _ in runs), statistics.median(e for _, e in runs)
+
+    targets = {spp: median(runs) for spp, runs in mitsuba_runs.items()}
+    lines = [
+        f"Scene `{args.scene}` at {width}x{height}, {args.threads} threads, median of "
+        f"{args.seeds} seeds; Mitsuba 3.9.1 `llvm_ad_rgb`, `direct` integrator "
+        f"({args.mitsuba_integrator}), stratified sampler. Load average "
+        f"{load_before:.1f} before, {load_after:.1f} after.",
+        "",
+        "| Mitsuba | " + " | ".join(f"{spp} spp" for spp in TARGET_SPP) + " |",
+        "| --- | " + " | ".join("---" for _ in TARGET_SPP) + " |",
+        "| time (s) | " + " | ".join(f"{targets[s][0]:.3f}" for s in TARGET_SPP) + " |",
+        "| RMSE | " + " | ".join(f"{targets[s][1]:.5f}" for s in TARGET_SPP) + " |",
+        "",
+        "Time to reach Mitsuba's RMSE, as a ratio ours / Mitsuba (below 1 is faster;"
+        " * extrapolated beyond our spp ladder):",
+        "",
+        "| ours | " + " | ".join(f"to {spp}-spp RMSE" for spp in TARGET_SPP) + " |",
+        "| --- | " + " | ".join("---" for _ in TARGET_SPP) + " |",
+    ]
+    for name, _ in CONFIGURATIONS:
+        points = [median(our_runs[name, spp]) for spp in OUR_SPP]
+        cells = []
+        for spp in TARGET_SPP:
+            seconds, extrapolated = time_to_reach(points, targets[spp][1])
+            cells.append(f"{seconds / targets[spp][0]:.2f}" + ("*" if extrapolated else ""))
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    lines += [
+        "",
+        f"The translation's check: converged at 2 x {args.reference_spp} spp,"
+        f" the two images' channel means differ by at most {100 * mean_error:.3f}%, and their"
+        f" mean squared difference is {excess:.2f} times what their noise alone explains"
+        " (the reference is their mean).",
+    ]
+    table = "\n".join(lines) + "\n"
+    print(table)
+    path = os.path.join(out, "peer-mitsuba.md")
+    with open(path, "w") as file:
+        file.write(table)
+    print(f"wrote {path}", file=sys.stderr)
+
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,157 @@
+"""Our TOML scene format, translated into a Mitsuba 3 scene dict.
+
+Only the part of the format that Mitsuba's `direct` integrator renders with
+the same model is translated: spheres, rectangles and planes with diffuse
+albedo (Lambert, albedo / pi), rectangle lights of uniform radiance (one-sided,
+emitting along edge_u x edge_v) and point lights (intensity, inverse-square
+falloff), and the pinhole camera with its vertical field of view. Anything
+else (textures, Phong highlights, mirrors, glass, ambient terms, triangles,
+zero-size lights, a background colour) raises `Untranslatable` naming the
+field, rather than rendering something that only looks like the same scene.
+
+An infinite plane becomes a square of side `2 * PLANE_HALF_SIZE` centred
+under the camera: so far out that its edge receives no measurable light.
+"""
+
+import math
+import tomllib
+
+#: Half the side of the square that stands in for an infinite plane, in metres.
+PLANE_HALF_SIZE = 1.0e4
+
+
+class Untranslatable(ValueError):
+    """A scene uses a feature that the translation does not cover."""
+
+
+def rgb(colour):
+    """A colour of the scene format (a number or [r, g, b]) as Mitsuba's rgb."""
+    values = [float(colour)] * 3 if isinstance(colour, (int, float)) else [float(c) for c in colour]
+    return {"type": "rgb", "value": values}
+
+
+def sub(a, b):
+    return [x - y for x, y in zip(a, b)]
+
+
+def add(a, b):
+    return [x + y for x, y in zip(a, b)]
+
+
+def scale(a, s):
+    return [x * s for x in a]
+
+
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def normalize(a):
+    length = math.sqrt(sum(x * x for x in a))
+    return scale(a, 1.0 / length)
+
+
+def rectangle_transform(mi, corner, edge_u, edge_v):
+    """Mitsuba's rectangle is [-1, 1]^2 at z = 0 with normal +z: map its x and y
+    to half the edges, its z to edge_u x edge_v (the emitting side), and its
+    centre to the rectangle's centre."""
+    centre = add(corner, scale(add(edge_u, edge_v), 0.5))
+    normal = normalize(cross(edge_u, edge_v))
+    half_u, half_v = scale(edge_u, 0.5), scale(edge_v, 0.5)
+    rows = [[half_u[i], half_v[i], normal[i], centre[i]] for i in range(3)] + [[0, 0, 0, 1]]
+    return mi.ScalarTransform4f(rows)
+
+
+def diffuse(name, material):
+    unsupported = sorted(set(material) - {"albedo"})
+    if unsupported:
+        raise Untranslatable(f"material {name!r}: {', '.join(unsupported)} (only `albedo`)")
+    # Two-sided, as our shading uses the side the ray arrives from.
+    return {
+        "type": "twosided",
+        "bsdf": {"type": "diffuse", "reflectance": rgb(material.get("albedo", 0.5))},
+    }
+
+
+def load(path):
+    with open(path, "rb") as file:
+        return tomllib.load(file)
+
+
+def translate(mi, scene, width, height, spp, seed, integrator):
+    """The Mitsuba scene dict for `scene` (a parsed TOML table), rendered at
+    `width` x `height` with `spp` samples of Mitsuba's stratified sampler."""
+    for key in ("background", "textures", "triangles"):
+        if scene.get(key):
+            raise Untranslatable(f"`{key}` is not translated")
+    camera = scene["camera"]
+    result = {
+        "type": "scene",
+        "integrator": integrator,
+        "sensor": {
+            "type": "perspective",
+            "fov": float(camera["fov"]),
+            "fov_axis": "y",
+            "to_world": mi.ScalarTransform4f().look_at(
+                origin=camera["eye"], target=camera["look_at"], up=camera.get("up", [0, 1, 0])
+            ),
+            "film": {
+                "type": "hdrfilm",
+                "width": width,
+                "height": height,
+                "pixel_format": "rgb",
+                # Our film averages the samples in each pixel: a box filter.
+                "rfilter": {"type": "box"},
+            },
+            "sampler": {"type": "stratified", "sample_count": spp, "seed": seed},
+        },
+    }
+    materials = {name: diffuse(name, m) for name, m in scene.get("materials", {}).items()}
+    for index, sphere in enumerate(scene.get("spheres", [])):
+        result[f"sphere_{index}"] = {
+            "type": "sphere",
+            "center": sphere["center"],
+            "radius": float(sphere["radius"]),
+            "bsdf": materials[sphere["material"]],
+        }
+    for index, rectangle in enumerate(scene.get("rectangles", [])):
+        result[f"rectangle_{index}"] = {
+            "type": "rectangle",
+            "to_world": rectangle_transform(
+                mi, rectangle["corner"], rectangle["edge_u"], rectangle["edge_v"]
+            ),
+            "bsdf": materials[rectangle["material"]],
+        }
+    for index, plane in enumerate(scene.get("planes", [])):
+        normal = normalize(plane["normal"])
+        # Two edges perpendicular to the normal, with edge_u x edge_v = normal.
+        helper = [1.0, 0.0, 0.0] if abs(normal[0]) < 0.9 else [0.0, 1.0, 0.0]
+        edge_u = scale(normalize(cross(helper, normal)), 2 * PLANE_HALF_SIZE)
+        edge_v = scale(normalize(cross(normal, edge_u)), 2 * PLANE_HALF_SIZE)
+        # The point of the plane nearest the camera, as the square's centre.
+        eye = camera["eye"]
+        distance = sum(n * (e - p) for n, e, p in zip(normal, eye, plane["point"]))
+        centre = sub(eye, scale(normal, distance))
+        corner = sub(centre, scale(add(edge_u, edge_v), 0.5))
+        result[f"plane_{index}"] = {
+            "type": "rectangle",
+            "to_world": rectangle_transform(mi, corner, edge_u, edge_v),
+            "bsdf": materials[plane["material"]],
+        }
+    for index, light in enumerate(scene.get("rectangle_lights", [])):
+        if "radiance" not in light or "intensity" in light or "normal" in light:
+            raise Untranslatable("a rectangle light is translated only when given by `radiance`")
+        result[f"rectangle_light_{index}"] = {
+            "type": "rectangle",
+            "to_world": rectangle_transform(mi, light["corner"], light["edge_u"], light["edge_v"]),
+            # Black on its own: a light reflects nothing.
+            "bsdf": {"type": "diffuse", "reflectance": rgb(0.0)},
+            "emitter": {"type": "area", "radiance": rgb(light["radiance"])},
+        }
+    for index, light in enumerate(scene.get("point_lights", [])):
+        result[f"point_light_{index}"] = {
+            "type": "point",
+            "position": light["position"],
+            "intensity": rgb(light["intensity"]),
+        }
+    return result
