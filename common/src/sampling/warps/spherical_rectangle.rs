@@ -36,6 +36,13 @@
 //!   `[x0, xu]` over the whole, and `u1` from the linear map of `h`,
 //!   rather than pbrt-v4's two-root formula.
 //!
+//! The set-up runs once per shading point, so its cost counts as much as
+//! the warp's: the solid angle's two triangles and the angle offset's two
+//! corner angles each take one `atan2` of a product of complex numbers
+//! (the argument of a product is the sum of the arguments) rather than one
+//! per angle, and the sines `b0`, `b1` divide by a plain square root, as
+//! squares of `f32`-sized coordinates cannot overflow `f64`.
+//!
 //! Where even `f64` would not do, for a solid angle below 10⁻⁶ sr (a tiny
 //! or far light), the sampler falls back to area sampling and returns that
 //! method's own density per steradian, `d² / (A cos θ)`: the estimate
@@ -87,8 +94,14 @@ impl LocalRectangle {
         let v10 = DVec3::new(x_end, y0, z0);
         let v11 = DVec3::new(x_end, y1, z0);
         let v01 = DVec3::new(x0, y1, z0);
-        triangle_solid_angle(v00, v10, v11, triple_product)
-            + triangle_solid_angle(v00, v11, v01, triple_product)
+        let first = triangle_denominator(v00, v10, v11);
+        let second = triangle_denominator(v00, v11, v01);
+        // Each triangle's half angle is the argument of the complex number
+        // `denominator + i triple_product`; the sum of the two, half the
+        // quadrilateral's solid angle (below π), is the argument of their
+        // product: one arctangent instead of two.
+        let t = triple_product;
+        2.0 * libm::atan2(t * (first + second), first * second - t * t)
     }
 
     /// The solid angle of the whole rectangle.
@@ -105,18 +118,33 @@ impl LocalRectangle {
     }
 }
 
-/// Twice the half-angle formula `tan(Ω/2) = [a b c] / (|a||b||c| + (a·b)|c|
-/// + (a·c)|b| + (b·c)|a|)` (Van Oosterom and Strackee 1983), with the
-/// triple product `[a b c]` given.
-fn triangle_solid_angle(a: DVec3, b: DVec3, c: DVec3, triple_product: f64) -> f64 {
+/// The denominator of the half-angle formula `tan(Ω/2) = [a b c] / (|a||b||c|
+/// + (a·b)|c| + (a·c)|b| + (b·c)|a|)` (Van Oosterom and Strackee 1983).
+fn triangle_denominator(a: DVec3, b: DVec3, c: DVec3) -> f64 {
     let (la, lb, lc) = (a.length(), b.length(), c.length());
-    let denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-    2.0 * libm::atan2(triple_product, denominator)
+    la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la
 }
 
 /// The angle between two vectors of any length, accurate near 0 and π.
+#[cfg(test)]
 fn angle_between(a: DVec3, b: DVec3) -> f64 {
     libm::atan2(a.cross(b).length(), a.dot(b))
+}
+
+/// The sum of the angle between `a` and `b` and the angle between `c` and
+/// `d`, in `[0, 2π)`: each angle is the argument of `cos + i sin` (up to a
+/// positive factor, `a·b + i |a × b|`), and the sum the argument of the
+/// product, so one arctangent does for both.
+fn sum_of_angles(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> f64 {
+    let (cos_1, sin_1) = (a.dot(b), a.cross(b).length());
+    let (cos_2, sin_2) = (c.dot(d), c.cross(d).length());
+    let angle = libm::atan2(sin_1 * cos_2 + cos_1 * sin_2, cos_1 * cos_2 - sin_1 * sin_2);
+    // atan2 gives (-π, π]; a sum above π comes back 2π too low.
+    if angle < 0.0 {
+        angle + std::f64::consts::TAU
+    } else {
+        angle
+    }
 }
 
 /// The geometry of a rectangle seen from a point, before any sampling
@@ -341,13 +369,15 @@ impl SphericalRectangle {
         let n0 = DVec3::new(0.0, z0, -y0);
         let n2 = DVec3::new(0.0, -z0, y1);
         let n3 = DVec3::new(z0, 0.0, -x0);
-        let angle_offset = angle_between(-n2, n3) + angle_between(-n3, n0);
+        let angle_offset = sum_of_angles(-n2, n3, -n3, n0);
         Some(Self {
             rectangle: *rectangle,
             reference: reference.as_dvec3(),
             view,
-            b0: -y0 / libm::hypot(y0, z0),
-            b1: y1 / libm::hypot(y1, z0),
+            // Squares of f32-sized numbers cannot overflow f64: no need
+            // for hypot's scaling.
+            b0: -y0 / (y0 * y0 + z0 * z0).sqrt(),
+            b1: y1 / (y1 * y1 + z0 * z0).sqrt(),
             one_minus_b0_squared: z0 * z0 / (z0 * z0 + y0 * y0),
             angle_offset,
             solid_angle,
