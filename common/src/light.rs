@@ -5,6 +5,7 @@
 //! (W/(m² sr)) emitted from one side.
 
 use crate::math::Vec3A;
+use crate::sampling::warps::RectangleFrame;
 use crate::shapes::Rectangle;
 
 /// An isotropic point light.
@@ -45,10 +46,26 @@ pub struct RectangleLight {
     pub normal_intensity: Vec3A,
     /// The area `A`, in m²; zero for a zero-size light.
     pub area: f32,
+    /// The rectangle's frame for solid-angle sampling, computed once by
+    /// [`RectangleLight::new`] rather than at every shading point; a light
+    /// whose rectangle changes is built anew with `new`.
+    pub frame: RectangleFrame,
 }
 // ANCHOR_END: rectangle_light
 
 impl RectangleLight {
+    /// The light of `rectangle` with the given radiance, normal intensity
+    /// and area (all zero but the intensity for a zero-size light).
+    pub fn new(rectangle: Rectangle, radiance: Vec3A, normal_intensity: Vec3A, area: f32) -> Self {
+        Self {
+            rectangle,
+            radiance,
+            normal_intensity,
+            area,
+            frame: RectangleFrame::new(&rectangle),
+        }
+    }
+
     /// True for a zero-size light, which is sampled as a point.
     pub fn is_point(&self) -> bool {
         self.area == 0.0

@@ -18,7 +18,9 @@
 pub use common::light::LightSampling;
 use common::light::RectangleLight;
 use common::math::{Vec2, Vec3A};
-use common::sampling::warps::{SphericalRectangle, square_to_rectangle, square_to_rectangle_pdf};
+use common::sampling::warps::{
+    RectangleFrame, SphericalRectangle, square_to_rectangle, square_to_rectangle_pdf,
+};
 use common::shapes::Rectangle;
 
 /// A point on the light and the inverse of its direction's density.
@@ -53,6 +55,11 @@ impl LightSampler {
     /// light has no area (a zero-size light is a point, not sampled).
     pub fn new(light: &RectangleLight, strategy: LightSampling, reference: Vec3A) -> Option<Self> {
         let rectangle = light.rectangle;
+        debug_assert_eq!(
+            light.frame,
+            RectangleFrame::new(&rectangle),
+            "a light's rectangle changed without RectangleLight::new"
+        );
         let in_front = (reference - rectangle.corner).dot(rectangle.normal) > 0.0;
         if light.is_point() || !in_front {
             return None;
@@ -63,9 +70,9 @@ impl LightSampler {
                 reference,
                 area_pdf: square_to_rectangle_pdf(&rectangle),
             }),
-            LightSampling::SolidAngle => {
-                SphericalRectangle::new(reference, &rectangle).map(LightSampler::SolidAngle)
-            }
+            // The light's frame was computed once, when the scene was built.
+            LightSampling::SolidAngle => SphericalRectangle::from_frame(reference, &light.frame)
+                .map(LightSampler::SolidAngle),
         }
     }
 

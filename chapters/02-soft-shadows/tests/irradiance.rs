@@ -25,12 +25,12 @@ const ALPHA: f64 = 0.01;
 fn light(corner: Vec3A, edge_u: Vec3A, edge_v: Vec3A, radiance: f32) -> RectangleLight {
     let rectangle = Rectangle::new(corner, edge_u, edge_v);
     let area = rectangle.area();
-    RectangleLight {
+    RectangleLight::new(
         rectangle,
-        radiance: Vec3A::splat(radiance),
-        normal_intensity: Vec3A::splat(radiance * area),
+        Vec3A::splat(radiance),
+        Vec3A::splat(radiance * area),
         area,
-    }
+    )
 }
 
 /// A light of `width × height` in the plane y = 0 facing down (−y).

@@ -11,12 +11,7 @@ use soft_shadows::{LightSampler, LightSampling};
 fn unit_light() -> RectangleLight {
     let rectangle = Rectangle::new(Vec3A::new(-0.5, 0.0, -0.5), Vec3A::X, Vec3A::Z);
     assert_eq!(rectangle.normal, -Vec3A::Y);
-    RectangleLight {
-        rectangle,
-        radiance: Vec3A::ONE,
-        normal_intensity: Vec3A::ONE,
-        area: 1.0,
-    }
+    RectangleLight::new(rectangle, Vec3A::ONE, Vec3A::ONE, 1.0)
 }
 
 /// `LightSampler::new` prepares a sampler only for a point in front of
@@ -42,16 +37,16 @@ fn only_points_in_front_of_the_light_are_sampled_from() {
                 "{strategy:?} at {not_in_front:?}"
             );
         }
-        let zero_size = RectangleLight {
-            rectangle: Rectangle {
+        let zero_size = RectangleLight::new(
+            Rectangle {
                 edge_u: Vec3A::ZERO,
                 edge_v: Vec3A::ZERO,
                 ..light.rectangle
             },
-            radiance: Vec3A::ZERO,
-            area: 0.0,
-            ..light
-        };
+            Vec3A::ZERO,
+            light.normal_intensity,
+            0.0,
+        );
         assert!(LightSampler::new(&zero_size, strategy, Vec3A::new(0.0, -1.0, 0.0)).is_none());
     }
 }

@@ -8,6 +8,7 @@
 
 use common::check::{BATCHES, check_against_reference, reference_test_settings, render_in_batches};
 use common::film::Film;
+use common::light::RectangleLight;
 use common::render::{Progress, RenderSettings};
 use common::sampling::{ShadowJitter, ShadowPattern};
 use common::scene::Scene;
@@ -89,7 +90,16 @@ fn small_scene_changes_fail_the_check() {
     larger.spheres[1].shape.radius *= 1.01;
     mutants.push(("sphere radius +1%", larger));
     let mut moved = scene.clone();
-    moved.rectangle_lights[0].rectangle.corner.x += 0.01;
+    let light = moved.rectangle_lights[0];
+    let mut rectangle = light.rectangle;
+    rectangle.corner.x += 0.01;
+    // Through `new`, which derives the light's sampling frame again.
+    moved.rectangle_lights[0] = RectangleLight::new(
+        rectangle,
+        light.radiance,
+        light.normal_intensity,
+        light.area,
+    );
     mutants.push(("light moved 1 cm", moved));
     let mut wider = scene.clone();
     wider.camera.fov_degrees += 0.05;

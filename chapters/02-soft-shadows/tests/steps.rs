@@ -38,12 +38,12 @@ fn ceiling_light(
         Vec3A::new(0.0, 0.0, depth),
     );
     let area = rectangle.area();
-    RectangleLight {
+    RectangleLight::new(
         rectangle,
-        radiance: Vec3A::splat(radiance),
-        normal_intensity: Vec3A::splat(radiance * area),
+        Vec3A::splat(radiance),
+        Vec3A::splat(radiance * area),
         area,
-    }
+    )
 }
 
 /// The irradiance at the origin (normal +y) estimated with the tracer's

@@ -225,12 +225,12 @@ fn rectangle_light(description: &RectangleLightDescription) -> Check<RectangleLi
             edge_v,
             normal,
         };
-        return Ok(RectangleLight {
+        return Ok(RectangleLight::new(
             rectangle,
-            radiance: Vec3A::ZERO,
-            normal_intensity: light_strength("intensity", intensity, std::f32::consts::PI)?,
-            area: 0.0,
-        });
+            Vec3A::ZERO,
+            light_strength("intensity", intensity, std::f32::consts::PI)?,
+            0.0,
+        ));
     }
     if description.normal.is_some() {
         return Err("`normal` is only for a zero-size light; otherwise `edge_u × edge_v` sets the emitting side".into());
@@ -264,12 +264,12 @@ fn rectangle_light(description: &RectangleLightDescription) -> Check<RectangleLi
     if !(radiance.is_finite() && (normal_intensity * std::f32::consts::PI).is_finite()) {
         return Err("its radiance times its area overflows f32".into());
     }
-    Ok(RectangleLight {
+    Ok(RectangleLight::new(
         rectangle,
         radiance,
         normal_intensity,
         area,
-    })
+    ))
 }
 // ANCHOR_END: build_rectangle_light
 

@@ -52,7 +52,7 @@ pub use hemisphere::{
 pub use rectangle::{rectangle_to_square, square_to_rectangle, square_to_rectangle_pdf};
 pub use shutter::{interval_to_shutter, interval_to_shutter_pdf, shutter_to_interval};
 pub use spherical_rectangle::{
-    SphericalRectangle, SphericalRectangleSample, rectangle_solid_angle,
+    RectangleFrame, SphericalRectangle, SphericalRectangleSample, rectangle_solid_angle,
 };
 
 /// The largest `f32` below one: where a warp's inverse must return a value

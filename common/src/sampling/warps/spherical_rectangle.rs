@@ -162,10 +162,30 @@ struct View {
     mirrored: bool,
 }
 
-impl View {
-    /// The view of `rectangle` from `reference`, or `None` if the point is
-    /// in the rectangle's plane or anything is degenerate or not finite.
-    fn new(reference: Vec3A, rectangle: &Rectangle) -> Option<Self> {
+// ANCHOR: rectangle_frame
+/// What the set-up needs of the rectangle alone, whatever point it is seen
+/// from: its edges as an orthonormal frame in `f64` and their lengths. A
+/// light computes it once ([`RectangleFrame::new`]), and
+/// [`SphericalRectangle::from_frame`] then does only the work that depends
+/// on the shading point, instead of normalising the same edges again at
+/// every point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RectangleFrame {
+    rectangle: Rectangle,
+    corner: DVec3,
+    axis_u: DVec3,
+    axis_v: DVec3,
+    normal: DVec3,
+    /// The lengths of `edge_u` and of `edge_v` (its part perpendicular
+    /// to `edge_u`).
+    width: f64,
+    height: f64,
+}
+
+impl RectangleFrame {
+    /// The frame of `rectangle`; a degenerate rectangle gets zero axes,
+    /// and no view of it is ever made.
+    pub fn new(rectangle: &Rectangle) -> Self {
         let edge_u = rectangle.edge_u.as_dvec3();
         let edge_v = rectangle.edge_v.as_dvec3();
         let width = edge_u.length();
@@ -174,11 +194,41 @@ impl View {
         let perpendicular = edge_v - axis_u * edge_v.dot(axis_u);
         let height = perpendicular.length();
         let axis_v = perpendicular / height;
-        let offset = rectangle.corner.as_dvec3() - reference.as_dvec3();
+        let normal = axis_u.cross(axis_v);
+        let usable = width > 0.0 && height > 0.0 && normal.is_finite();
+        let usable_or_zero = |value: DVec3| if usable { value } else { DVec3::ZERO };
+        Self {
+            rectangle: *rectangle,
+            corner: rectangle.corner.as_dvec3(),
+            axis_u: usable_or_zero(axis_u),
+            axis_v: usable_or_zero(axis_v),
+            normal: usable_or_zero(normal),
+            width: if usable { width } else { 0.0 },
+            height: if usable { height } else { 0.0 },
+        }
+    }
+}
+// ANCHOR_END: rectangle_frame
+
+impl View {
+    /// The view of the rectangle of `frame` from `reference`, or `None` if
+    /// the point is in the rectangle's plane or anything is degenerate or
+    /// not finite.
+    fn new(reference: Vec3A, frame: &RectangleFrame) -> Option<Self> {
+        let &RectangleFrame {
+            corner,
+            axis_u,
+            axis_v,
+            normal,
+            width,
+            height,
+            ..
+        } = frame;
+        let offset = corner - reference.as_dvec3();
         let (along_u, along_v) = (offset.dot(axis_u), offset.dot(axis_v));
         // The side of the plane does not matter: the local z points from
         // the plane to the reference, so the plane is at z0 < 0.
-        let z0 = -offset.dot(axis_u.cross(axis_v)).abs();
+        let z0 = -offset.dot(normal).abs();
         if !(width > 0.0
             && height > 0.0
             && z0 < 0.0
@@ -336,7 +386,13 @@ impl SphericalRectangle {
     /// to it that the density would overflow `f32`, or if the rectangle is
     /// degenerate or anything is not finite.
     pub fn new(reference: Vec3A, rectangle: &Rectangle) -> Option<Self> {
-        let view = View::new(reference, rectangle)?;
+        Self::from_frame(reference, &RectangleFrame::new(rectangle))
+    }
+
+    /// [`SphericalRectangle::new`] for a rectangle whose frame was computed
+    /// once beforehand: the same result, without the per-rectangle work.
+    pub fn from_frame(reference: Vec3A, frame: &RectangleFrame) -> Option<Self> {
+        let view = View::new(reference, frame)?;
         let local = view.local;
         let solid_angle = local.solid_angle();
         if !(solid_angle > 0.0 && ((1.0 / solid_angle) as f32).is_finite()) {
@@ -371,7 +427,7 @@ impl SphericalRectangle {
         let n3 = DVec3::new(z0, 0.0, -x0);
         let angle_offset = sum_of_angles(-n2, n3, -n3, n0);
         Some(Self {
-            rectangle: *rectangle,
+            rectangle: frame.rectangle,
             reference: reference.as_dvec3(),
             view,
             // Squares of f32-sized numbers cannot overflow f64: no need
@@ -500,7 +556,8 @@ impl SphericalRectangle {
 /// The solid angle `rectangle` subtends from `reference`, in steradians;
 /// zero from a point in its plane.
 pub fn rectangle_solid_angle(reference: Vec3A, rectangle: &Rectangle) -> f32 {
-    View::new(reference, rectangle).map_or(0.0, |view| view.local.solid_angle() as f32)
+    View::new(reference, &RectangleFrame::new(rectangle))
+        .map_or(0.0, |view| view.local.solid_angle() as f32)
 }
 
 #[cfg(test)]
