@@ -8,8 +8,8 @@
 use common::math::{Vec2, Vec3A};
 use common::ray::Ray;
 use common::sampling::warps::{
-    SphericalRectangle, square_to_cosine_hemisphere, square_to_uniform_disk_concentric,
-    square_to_uniform_hemisphere,
+    RectangleFrame, SphericalRectangle, square_to_cosine_hemisphere,
+    square_to_uniform_disk_concentric, square_to_uniform_hemisphere,
 };
 use common::sampling::{Dimension, PixelRng, PixelSampler, SamplerKind};
 use common::shapes::{Plane, Rectangle, Shape, Sphere, Triangle};
@@ -130,6 +130,41 @@ fn warp_spherical_rectangle(bencher: Bencher) {
     let spherical =
         SphericalRectangle::new(reference, &light).expect("the light is above the point");
     warp_all(bencher, |u| spherical.sample(u));
+}
+
+/// 1024 shading points on the floor under a 2 m light, as in chapter 2's
+/// scene.
+fn floor_points() -> Vec<Vec3A> {
+    let mut rng = PixelRng::for_pixel(43, 0, 0);
+    (0..1024)
+        .map(|_| Vec3A::new(8.0 * rng.uniform() - 4.0, 0.0, 8.0 * rng.uniform() - 4.0))
+        .collect()
+}
+
+/// The spherical rectangle's set-up at every shading point, from the
+/// rectangle alone (`false`: its frame recomputed at each point) or from
+/// the light's precomputed frame (`true`, what chapter 2 does).
+#[divan::bench(args = [false, true])]
+fn spherical_rectangle_set_up(bencher: Bencher, precomputed_frame: bool) {
+    let light = Rectangle::new(
+        Vec3A::new(-1.0, 4.0, -1.0),
+        Vec3A::new(2.0, 0.0, 0.0),
+        Vec3A::new(0.0, 0.0, 2.0),
+    );
+    let frame = RectangleFrame::new(&light);
+    let points = floor_points();
+    bencher
+        .counter(divan::counter::ItemsCount::new(points.len()))
+        .bench(|| {
+            for &point in &points {
+                let set_up = if precomputed_frame {
+                    SphericalRectangle::from_frame(black_box(point), &frame)
+                } else {
+                    SphericalRectangle::new(black_box(point), &light)
+                };
+                black_box(set_up);
+            }
+        });
 }
 
 /// One pixel's 16 samples, each with the film and four more dimensions
