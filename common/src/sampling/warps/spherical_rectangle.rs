@@ -973,6 +973,41 @@ mod tests {
         );
     }
 
+    /// One arctangent of a product gives the sum of two angles over the
+    /// whole range `[0, 2π)`, including sums just below and just above π
+    /// (where `atan2` wraps: a small, far light from below), for vectors of
+    /// any length.
+    #[test]
+    fn sum_of_angles_matches_the_sum_of_two_arctangents() {
+        let direction =
+            |angle: f64, length: f64| DVec3::new(angle.cos(), angle.sin(), 0.0) * length;
+        let eps = 1e-9;
+        let half_pi = std::f64::consts::FRAC_PI_2;
+        let angles = [
+            0.0,
+            1e-7,
+            0.3,
+            half_pi - eps,
+            half_pi,
+            half_pi + eps,
+            2.5,
+            3.1,
+            std::f64::consts::PI - 1e-5,
+        ];
+        for &first in &angles {
+            for &second in &angles {
+                let (a, b) = (direction(0.2, 3.0), direction(0.2 + first, 0.5));
+                let (c, d) = (direction(-1.0, 1e-3), direction(-1.0 + second, 7.0));
+                let expected = angle_between(a, b) + angle_between(c, d);
+                let combined = sum_of_angles(a, b, c, d);
+                assert!(
+                    (combined - expected).abs() < 1e-14,
+                    "{first} + {second}: {combined} against {expected}"
+                );
+            }
+        }
+    }
+
     /// `SphericalRectangle::new`'s precomputed terms against pbrt-v4's own
     /// definitions from unit edge-plane normals `n_i = v_i × v_(i+1)`:
     /// `b0 = n0.z`, `b1 = n2.z`, `1 − b0²`, and the angle offset
