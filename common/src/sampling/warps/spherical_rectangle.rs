@@ -36,6 +36,13 @@
 //!   `[x0, xu]` over the whole, and `u1` from the linear map of `h`,
 //!   rather than pbrt-v4's two-root formula.
 //!
+//! The set-up runs once per shading point, so its cost counts as much as
+//! the warp's: the solid angle's two triangles and the angle offset's two
+//! corner angles each take one `atan2` of a product of complex numbers
+//! (the argument of a product is the sum of the arguments) rather than one
+//! per angle, and the sines `b0`, `b1` divide by a plain square root, as
+//! squares of `f32`-sized coordinates cannot overflow `f64`.
+//!
 //! Where even `f64` would not do, for a solid angle below 10⁻⁶ sr (a tiny
 //! or far light), the sampler falls back to area sampling and returns that
 //! method's own density per steradian, `d² / (A cos θ)`: the estimate
@@ -87,8 +94,14 @@ impl LocalRectangle {
         let v10 = DVec3::new(x_end, y0, z0);
         let v11 = DVec3::new(x_end, y1, z0);
         let v01 = DVec3::new(x0, y1, z0);
-        triangle_solid_angle(v00, v10, v11, triple_product)
-            + triangle_solid_angle(v00, v11, v01, triple_product)
+        let first = triangle_denominator(v00, v10, v11);
+        let second = triangle_denominator(v00, v11, v01);
+        // Each triangle's half angle is the argument of the complex number
+        // `denominator + i triple_product`; the sum of the two, half the
+        // quadrilateral's solid angle (below π), is the argument of their
+        // product: one arctangent instead of two.
+        let t = triple_product;
+        2.0 * libm::atan2(t * (first + second), first * second - t * t)
     }
 
     /// The solid angle of the whole rectangle.
@@ -105,18 +118,33 @@ impl LocalRectangle {
     }
 }
 
-/// Twice the half-angle formula `tan(Ω/2) = [a b c] / (|a||b||c| + (a·b)|c|
-/// + (a·c)|b| + (b·c)|a|)` (Van Oosterom and Strackee 1983), with the
-/// triple product `[a b c]` given.
-fn triangle_solid_angle(a: DVec3, b: DVec3, c: DVec3, triple_product: f64) -> f64 {
+/// The denominator of the half-angle formula `tan(Ω/2) = [a b c] / (|a||b||c|
+/// + (a·b)|c| + (a·c)|b| + (b·c)|a|)` (Van Oosterom and Strackee 1983).
+fn triangle_denominator(a: DVec3, b: DVec3, c: DVec3) -> f64 {
     let (la, lb, lc) = (a.length(), b.length(), c.length());
-    let denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-    2.0 * libm::atan2(triple_product, denominator)
+    la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la
 }
 
 /// The angle between two vectors of any length, accurate near 0 and π.
+#[cfg(test)]
 fn angle_between(a: DVec3, b: DVec3) -> f64 {
     libm::atan2(a.cross(b).length(), a.dot(b))
+}
+
+/// The sum of the angle between `a` and `b` and the angle between `c` and
+/// `d`, in `[0, 2π)`: each angle is the argument of `cos + i sin` (up to a
+/// positive factor, `a·b + i |a × b|`), and the sum the argument of the
+/// product, so one arctangent does for both.
+fn sum_of_angles(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> f64 {
+    let (cos_1, sin_1) = (a.dot(b), a.cross(b).length());
+    let (cos_2, sin_2) = (c.dot(d), c.cross(d).length());
+    let angle = libm::atan2(sin_1 * cos_2 + cos_1 * sin_2, cos_1 * cos_2 - sin_1 * sin_2);
+    // atan2 gives (-π, π]; a sum above π comes back 2π too low.
+    if angle < 0.0 {
+        angle + std::f64::consts::TAU
+    } else {
+        angle
+    }
 }
 
 /// The geometry of a rectangle seen from a point, before any sampling
@@ -134,10 +162,30 @@ struct View {
     mirrored: bool,
 }
 
-impl View {
-    /// The view of `rectangle` from `reference`, or `None` if the point is
-    /// in the rectangle's plane or anything is degenerate or not finite.
-    fn new(reference: Vec3A, rectangle: &Rectangle) -> Option<Self> {
+// ANCHOR: rectangle_frame
+/// What the set-up needs of the rectangle alone, whatever point it is seen
+/// from: its edges as an orthonormal frame in `f64` and their lengths. A
+/// light computes it once ([`RectangleFrame::new`]), and
+/// [`SphericalRectangle::from_frame`] then does only the work that depends
+/// on the shading point, instead of normalising the same edges again at
+/// every point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RectangleFrame {
+    rectangle: Rectangle,
+    corner: DVec3,
+    axis_u: DVec3,
+    axis_v: DVec3,
+    normal: DVec3,
+    /// The lengths of `edge_u` and of `edge_v` (its part perpendicular
+    /// to `edge_u`).
+    width: f64,
+    height: f64,
+}
+
+impl RectangleFrame {
+    /// The frame of `rectangle`; a degenerate rectangle gets zero axes,
+    /// and no view of it is ever made.
+    pub fn new(rectangle: &Rectangle) -> Self {
         let edge_u = rectangle.edge_u.as_dvec3();
         let edge_v = rectangle.edge_v.as_dvec3();
         let width = edge_u.length();
@@ -146,11 +194,41 @@ impl View {
         let perpendicular = edge_v - axis_u * edge_v.dot(axis_u);
         let height = perpendicular.length();
         let axis_v = perpendicular / height;
-        let offset = rectangle.corner.as_dvec3() - reference.as_dvec3();
+        let normal = axis_u.cross(axis_v);
+        let usable = width > 0.0 && height > 0.0 && normal.is_finite();
+        let usable_or_zero = |value: DVec3| if usable { value } else { DVec3::ZERO };
+        Self {
+            rectangle: *rectangle,
+            corner: rectangle.corner.as_dvec3(),
+            axis_u: usable_or_zero(axis_u),
+            axis_v: usable_or_zero(axis_v),
+            normal: usable_or_zero(normal),
+            width: if usable { width } else { 0.0 },
+            height: if usable { height } else { 0.0 },
+        }
+    }
+}
+// ANCHOR_END: rectangle_frame
+
+impl View {
+    /// The view of the rectangle of `frame` from `reference`, or `None` if
+    /// the point is in the rectangle's plane or anything is degenerate or
+    /// not finite.
+    fn new(reference: Vec3A, frame: &RectangleFrame) -> Option<Self> {
+        let &RectangleFrame {
+            corner,
+            axis_u,
+            axis_v,
+            normal,
+            width,
+            height,
+            ..
+        } = frame;
+        let offset = corner - reference.as_dvec3();
         let (along_u, along_v) = (offset.dot(axis_u), offset.dot(axis_v));
         // The side of the plane does not matter: the local z points from
         // the plane to the reference, so the plane is at z0 < 0.
-        let z0 = -offset.dot(axis_u.cross(axis_v)).abs();
+        let z0 = -offset.dot(normal).abs();
         if !(width > 0.0
             && height > 0.0
             && z0 < 0.0
@@ -308,7 +386,13 @@ impl SphericalRectangle {
     /// to it that the density would overflow `f32`, or if the rectangle is
     /// degenerate or anything is not finite.
     pub fn new(reference: Vec3A, rectangle: &Rectangle) -> Option<Self> {
-        let view = View::new(reference, rectangle)?;
+        Self::from_frame(reference, &RectangleFrame::new(rectangle))
+    }
+
+    /// [`SphericalRectangle::new`] for a rectangle whose frame was computed
+    /// once beforehand: the same result, without the per-rectangle work.
+    pub fn from_frame(reference: Vec3A, frame: &RectangleFrame) -> Option<Self> {
+        let view = View::new(reference, frame)?;
         let local = view.local;
         let solid_angle = local.solid_angle();
         if !(solid_angle > 0.0 && ((1.0 / solid_angle) as f32).is_finite()) {
@@ -341,13 +425,15 @@ impl SphericalRectangle {
         let n0 = DVec3::new(0.0, z0, -y0);
         let n2 = DVec3::new(0.0, -z0, y1);
         let n3 = DVec3::new(z0, 0.0, -x0);
-        let angle_offset = angle_between(-n2, n3) + angle_between(-n3, n0);
+        let angle_offset = sum_of_angles(-n2, n3, -n3, n0);
         Some(Self {
-            rectangle: *rectangle,
+            rectangle: frame.rectangle,
             reference: reference.as_dvec3(),
             view,
-            b0: -y0 / libm::hypot(y0, z0),
-            b1: y1 / libm::hypot(y1, z0),
+            // Squares of f32-sized numbers cannot overflow f64: no need
+            // for hypot's scaling.
+            b0: -y0 / (y0 * y0 + z0 * z0).sqrt(),
+            b1: y1 / (y1 * y1 + z0 * z0).sqrt(),
             one_minus_b0_squared: z0 * z0 / (z0 * z0 + y0 * y0),
             angle_offset,
             solid_angle,
@@ -470,7 +556,8 @@ impl SphericalRectangle {
 /// The solid angle `rectangle` subtends from `reference`, in steradians;
 /// zero from a point in its plane.
 pub fn rectangle_solid_angle(reference: Vec3A, rectangle: &Rectangle) -> f32 {
-    View::new(reference, rectangle).map_or(0.0, |view| view.local.solid_angle() as f32)
+    View::new(reference, &RectangleFrame::new(rectangle))
+        .map_or(0.0, |view| view.local.solid_angle() as f32)
 }
 
 #[cfg(test)]
@@ -884,6 +971,41 @@ mod tests {
             (tests_own - solid_angle).abs() < 1e-6 && (integral - solid_angle).abs() < 1e-4,
             "{tests_own} {integral} {solid_angle}"
         );
+    }
+
+    /// One arctangent of a product gives the sum of two angles over the
+    /// whole range `[0, 2π)`, including sums just below and just above π
+    /// (where `atan2` wraps: a small, far light from below), for vectors of
+    /// any length.
+    #[test]
+    fn sum_of_angles_matches_the_sum_of_two_arctangents() {
+        let direction =
+            |angle: f64, length: f64| DVec3::new(angle.cos(), angle.sin(), 0.0) * length;
+        let eps = 1e-9;
+        let half_pi = std::f64::consts::FRAC_PI_2;
+        let angles = [
+            0.0,
+            1e-7,
+            0.3,
+            half_pi - eps,
+            half_pi,
+            half_pi + eps,
+            2.5,
+            3.1,
+            std::f64::consts::PI - 1e-5,
+        ];
+        for &first in &angles {
+            for &second in &angles {
+                let (a, b) = (direction(0.2, 3.0), direction(0.2 + first, 0.5));
+                let (c, d) = (direction(-1.0, 1e-3), direction(-1.0 + second, 7.0));
+                let expected = angle_between(a, b) + angle_between(c, d);
+                let combined = sum_of_angles(a, b, c, d);
+                assert!(
+                    (combined - expected).abs() < 1e-14,
+                    "{first} + {second}: {combined} against {expected}"
+                );
+            }
+        }
     }
 
     /// `SphericalRectangle::new`'s precomputed terms against pbrt-v4's own
