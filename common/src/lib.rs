@@ -6,6 +6,7 @@
 //! sampling, the film and image files, the parallel render loop
 //! ([`render`]) and the command line every chapter binary shares ([`cli`]).
 
+pub mod accel;
 pub mod camera;
 pub mod check;
 pub mod cli;

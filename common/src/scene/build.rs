@@ -372,7 +372,7 @@ pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneE
     let emitter_material = MaterialId(materials.len() as u32);
     materials.push(Material::default());
 
-    Ok(Scene {
+    let mut scene = Scene {
         settings,
         camera,
         background,
@@ -386,5 +386,8 @@ pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneE
         rectangle_lights,
         emitter_material,
         texture_files: cache.files(),
-    })
+        bvh: None,
+    };
+    scene.set_acceleration(super::Acceleration::Auto);
+    Ok(scene)
 }

@@ -4,8 +4,10 @@
 //! ([`build`]) into flat arrays of primitives, one per shape kind. Scenes in
 //! this course hold tens of objects, for which a tight loop over each array,
 //! without dynamic dispatch, beats an acceleration structure; a scene with
-//! thousands of triangles would want a BVH (pbrt-v4, section 7.3).
+//! hundreds of shapes or more walks a bounding volume hierarchy instead
+//! ([`accelerated`], the "Acceleration" appendix).
 
+mod accelerated;
 pub mod build;
 mod checks;
 pub mod description;
@@ -16,6 +18,7 @@ mod messages;
 mod tests;
 mod values;
 
+pub use accelerated::Acceleration;
 pub use error::SceneError;
 pub use features::SceneFeature;
 pub use messages::MAX_ECHOED_CHARS;
@@ -107,11 +110,15 @@ pub struct Scene {
     /// The image files the textures were read from, so that a render can
     /// refuse to overwrite them.
     pub texture_files: Vec<PathBuf>,
+    /// The hierarchy over the bounded shapes, for scenes with many
+    /// ([`Scene::set_acceleration`]).
+    bvh: Option<accelerated::SceneBvh>,
 }
 
 /// Which primitive is closest so far; the surface is computed only for the
-/// final winner.
-#[derive(Clone, Copy)]
+/// final winner. The order of the variants is the order in which the loops
+/// test the kinds, which settles ties in the hierarchy the same way.
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 enum Closest {
     Sphere(usize),
     Plane(usize),
@@ -191,21 +198,25 @@ impl Scene {
     pub fn intersect(&self, ray: &Ray) -> Option<SurfaceHit> {
         let mut best = None;
         let mut t_max = f32::INFINITY;
-        nearest(&self.spheres, ray, &mut best, &mut t_max, Closest::Sphere);
-        nearest(&self.planes, ray, &mut best, &mut t_max, Closest::Plane);
-        nearest(
-            &self.rectangles,
-            ray,
-            &mut best,
-            &mut t_max,
-            Closest::Rectangle,
-        );
-        if !self.triangles.is_empty() {
-            let sheared = ShearedRay::new(ray);
-            for (index, primitive) in self.triangles.iter().enumerate() {
-                if let Some(hit) = primitive.shape.intersect_sheared(&sheared, t_max) {
-                    t_max = hit.t;
-                    best = Some((hit, Closest::Triangle(index)));
+        if let Some(bvh) = &self.bvh {
+            self.nearest_accelerated(bvh, ray, &mut best, &mut t_max);
+        } else {
+            nearest(&self.spheres, ray, &mut best, &mut t_max, Closest::Sphere);
+            nearest(&self.planes, ray, &mut best, &mut t_max, Closest::Plane);
+            nearest(
+                &self.rectangles,
+                ray,
+                &mut best,
+                &mut t_max,
+                Closest::Rectangle,
+            );
+            if !self.triangles.is_empty() {
+                let sheared = ShearedRay::new(ray);
+                for (index, primitive) in self.triangles.iter().enumerate() {
+                    if let Some(hit) = primitive.shape.intersect_sheared(&sheared, t_max) {
+                        t_max = hit.t;
+                        best = Some((hit, Closest::Triangle(index)));
+                    }
                 }
             }
         }
@@ -266,6 +277,9 @@ impl Scene {
     /// a light must not be flush with an occluding surface, or its shadow
     /// rays may end on that surface.)
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        if let Some(bvh) = &self.bvh {
+            return self.occluded_accelerated(bvh, ray, t_max);
+        }
         any_hit(&self.spheres, ray, t_max)
             || any_hit(&self.planes, ray, t_max)
             || any_hit(&self.rectangles, ray, t_max)

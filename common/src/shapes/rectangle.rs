@@ -5,6 +5,7 @@
 //! area light shines from, the orientation pitfall chapter 2 warns about.
 
 use super::{RayHit, Shape, SurfaceGeometry};
+use crate::accel::Bounds3;
 use crate::math::{Vec2, Vec3A, gamma};
 use crate::ray::Ray;
 
@@ -36,6 +37,13 @@ impl Rectangle {
     /// The rectangle's area.
     pub fn area(&self) -> f32 {
         self.edge_u.cross(self.edge_v).length()
+    }
+
+    /// The box around the rectangle's four corners (the "Acceleration"
+    /// appendix).
+    pub fn bounds(&self) -> Bounds3 {
+        let (c, u, v) = (self.corner, self.edge_u, self.edge_v);
+        Bounds3::from_points(&[c, c + u, c + v, c + u + v])
     }
 }
 

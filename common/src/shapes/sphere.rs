@@ -8,6 +8,7 @@
 //! roots come from the stable pair `c / q` and `q`.
 
 use super::{RayHit, Shape, SurfaceGeometry};
+use crate::accel::Bounds3;
 use crate::math::{Vec2, Vec3A, gamma};
 use crate::ray::Ray;
 use std::f32::consts::{PI, TAU};
@@ -25,6 +26,12 @@ impl Sphere {
     /// The sphere with the given centre and (positive) radius.
     pub fn new(center: Vec3A, radius: f32) -> Self {
         Self { center, radius }
+    }
+
+    /// The box around the sphere (the "Acceleration" appendix).
+    pub fn bounds(&self) -> Bounds3 {
+        let half = Vec3A::splat(self.radius);
+        Bounds3::from_points(&[self.center - half, self.center + half])
     }
 }
 

@@ -8,6 +8,7 @@
 //! crack between them, which the classic Möller-Trumbore test allows.
 
 use super::{RayHit, Shape, SurfaceGeometry};
+use crate::accel::Bounds3;
 use crate::math::{Vec2, Vec3A, gamma};
 use crate::ray::Ray;
 
@@ -28,6 +29,11 @@ impl Triangle {
             vertices: [v0, v1, v2],
             normal,
         }
+    }
+
+    /// The box around the three vertices (the "Acceleration" appendix).
+    pub fn bounds(&self) -> Bounds3 {
+        Bounds3::from_points(&self.vertices)
     }
 }
 
