@@ -77,32 +77,19 @@ impl Bounds3 {
 
     // ANCHOR: slab_test
     /// Where a ray enters this box, if it meets it with `t <= t_max`: the
-    /// slab test with the ray's reciprocal direction and the signs of its
-    /// components precomputed once per ray ([`RaySlabs`]).
+    /// slab test, all three axes at once, with the ray's reciprocal
+    /// direction precomputed once per ray ([`RaySlabs`]).
     pub fn entry(&self, ray: &RaySlabs, t_max: f32) -> Option<f32> {
-        let corners = [self.min, self.max];
-        let mut t_enter = 0.0_f32;
-        let mut t_exit = t_max;
-        for axis in 0..3 {
-            let near = corners[ray.negative[axis]][axis];
-            let far = corners[1 - ray.negative[axis]][axis];
-            let t_near = (near - ray.origin[axis]) * ray.inverse_direction[axis];
-            // pbrt-v4 (6.1.2): widen the far end by the rounding error of
-            // the two operations, so a touching box is not missed.
-            let t_far = (far - ray.origin[axis]) * ray.inverse_direction[axis] * GROW;
-            // Written so that a NaN (0 × ∞, a ray in a face's plane) leaves
-            // the interval as it was rather than emptying it.
-            if t_near > t_enter {
-                t_enter = t_near;
-            }
-            if t_far < t_exit {
-                t_exit = t_far;
-            }
-            if t_enter > t_exit {
-                return None;
-            }
-        }
-        Some(t_enter)
+        // The parameters at which the ray crosses each pair of faces.
+        let t_min_faces = (self.min - ray.origin) * ray.inverse_direction;
+        let t_max_faces = (self.max - ray.origin) * ray.inverse_direction;
+        let t_enter = t_min_faces.min(t_max_faces).max_element().max(0.0);
+        // pbrt-v4 (6.1.2): widen the far end by the rounding error of the
+        // subtraction and the product, so a touching box is not missed.
+        let t_exit = (t_min_faces.max(t_max_faces) * GROW)
+            .min_element()
+            .min(t_max);
+        (t_enter <= t_exit).then_some(t_enter)
     }
     // ANCHOR_END: slab_test
 }
@@ -116,20 +103,32 @@ const GROW: f32 = 1.0 + 2.0 * (1.5 * f32::EPSILON) / (1.0 - 1.5 * f32::EPSILON);
 pub struct RaySlabs {
     /// The ray's origin.
     pub origin: Vec3A,
-    /// `1 / direction`, infinite along an axis the ray does not move on.
+    /// `1 / direction`, the largest finite value (with the sign of the
+    /// zero) along an axis the ray does not move on.
     pub inverse_direction: Vec3A,
-    /// For each axis, 1 if the ray travels towards smaller coordinates.
-    pub negative: [usize; 3],
+}
+
+impl RaySlabs {
+    /// True if the ray travels towards smaller coordinates along `axis`.
+    pub fn negative(&self, axis: usize) -> bool {
+        self.inverse_direction[axis] < 0.0
+    }
 }
 
 impl RaySlabs {
     /// Prepares `ray` for [`Bounds3::entry`].
     pub fn new(ray: &crate::ray::Ray) -> Self {
-        let inverse_direction = ray.direction.recip();
+        // A direction component of zero would give an infinite reciprocal,
+        // and 0 × ∞ = NaN for a ray in the plane of a face; the largest
+        // finite value instead gives 0 there and a huge parameter
+        // elsewhere, which is the right answer.
+        let inverse_direction = ray
+            .direction
+            .recip()
+            .clamp(Vec3A::splat(-f32::MAX), Vec3A::splat(f32::MAX));
         Self {
             origin: ray.origin,
             inverse_direction,
-            negative: [0, 1, 2].map(|axis| usize::from(inverse_direction[axis] < 0.0)),
         }
     }
 }

@@ -25,7 +25,7 @@ pub use bounds::{Bounds3, RaySlabs};
 /// faster, and the scene keeps the linear loops of chapter 1: measured with
 /// `cargo bench -p common --bench acceleration`, on random spheres the two
 /// cost the same at about this count (see the "Acceleration" appendix).
-pub const BVH_THRESHOLD: usize = 16;
+pub const BVH_THRESHOLD: usize = 24;
 // ANCHOR_END: threshold
 
 /// A bounding volume hierarchy: a binary tree of boxes whose leaves list

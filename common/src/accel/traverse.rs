@@ -70,7 +70,7 @@ impl Bvh {
                     }
                 } else {
                     // Near child now, far child later.
-                    let (near, far) = if slabs.negative[node.axis as usize] == 1 {
+                    let (near, far) = if slabs.negative(node.axis as usize) {
                         (node.offset as usize, current + 1)
                     } else {
                         (current + 1, node.offset as usize)

@@ -11,15 +11,19 @@
 //!   [`render_in_batches`] (batch means).
 //! - [`run_tiny_render`] and [`parse_flags`] drive a chapter's binary and
 //!   its own flags.
+//! - [`random_spheres`] and [`rays_into_cube`] are the scenes and rays the
+//!   hierarchy is measured on (the "Acceleration" appendix).
 
 mod batch_means;
 mod chapter_binary;
+mod random_spheres;
 mod reference;
 mod settings;
 mod snapshot;
 
 pub use batch_means::{BATCHES, batch_seed, render_in_batches};
 pub use chapter_binary::{parse_flags, run_tiny_render};
+pub use random_spheres::{random_spheres, rays_into_cube};
 pub use reference::{
     MAX_MEAN_RELATIVE_ERROR, MAX_MEAN_Z_SQUARED, MEAN_Z_SIGMAS, MIN_Z_PASS_RATE,
     WRITE_REFERENCES_VARIABLE, Z_THRESHOLD, check_against_reference, max_mean_z,
