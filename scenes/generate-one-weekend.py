@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""Writes scenes/one-weekend.toml: the cover scene of Peter Shirley's "Ray
+Tracing in One Weekend" (book 1, section 14.1, "A Final Render"), sphere for
+sphere.
+
+    python3 scenes/generate-one-weekend.py > scenes/one-weekend.toml
+
+The book's program places its small spheres with the C library's rand()
+from its default seed. This script replays glibc's rand() (the additive
+feedback generator of glibc's random_r.c, TYPE_3, seed 1) and draws in the
+order g++ evaluates the program's expressions (a constructor's arguments
+right to left), so it writes the same 487 spheres the C++ program renders
+on Linux: a ground sphere of radius 1000, 483 small ones, three large ones.
+
+What maps and what differs (see the "Acceleration" appendix):
+- lambertian(albedo) -> albedo; metal(albedo, fuzz) -> a perfect mirror
+  with that reflectance (the fuzz is dropped: a rough mirror is chapter 3's
+  effect, and this scene is meant to run from chapter 1 on); dielectric(1.5)
+  -> glass with the exact Fresnel term and index 1.5.
+- The book's program is a path tracer under a sky: light reaches a diffuse
+  sphere from every direction, after any number of bounces. This course is
+  a direct-lighting (Whitted) ray tracer: here a point light stands in for
+  the sun, the sky is a constant background seen by escaping rays, and a
+  small ambient term on each diffuse material stands in for the sky's
+  light on the shadowed sides. The images look alike; their lighting is
+  not the same.
+- The camera is the book's (from (13, 2, 3) towards the origin, vertical
+  field of view 20 degrees, 1200 x 675) without its defocus blur, which is
+  chapter 4's effect; 10 independent samples per pixel and at most 20
+  bounces, as the book's program draws them.
+"""
+
+import sys
+
+
+class GlibcRand:
+    """glibc's rand() after srand(1): r[i] = r[i-3] + r[i-31] mod 2^32,
+    output r[i] >> 1, after 310 discarded values."""
+
+    def __init__(self, seed=1):
+        r = [0] * 34
+        r[0] = seed
+        for i in range(1, 31):
+            r[i] = (16807 * r[i - 1]) % 2147483647
+        for i in range(31, 34):
+            r[i] = r[i - 31]
+        self.state = r
+        for _ in range(310):
+            self._next()
+
+    def _next(self):
+        r = self.state
+        value = (r[-31] + r[-3]) & 0xFFFFFFFF
+        r.append(value)
+        del r[0]
+        return value >> 1
+
+    def double(self, low=0.0, high=1.0):
+        """The book's random_double(): rand() / (RAND_MAX + 1.0)."""
+        return low + (high - low) * (self._next() / 2147483648.0)
+
+    def color(self, low=0.0, high=1.0):
+        """color::random(): vec3(random_double(), ...) with g++'s
+        right-to-left argument order, so z is drawn first."""
+        z = self.double(low, high)
+        y = self.double(low, high)
+        x = self.double(low, high)
+        return (x, y, z)
+
+
+SKY = (0.75, 0.85, 1.0)  # the mean of the book's white-to-blue sky gradient
+AMBIENT = 0.25  # the share of the sky's light a diffuse material gets as ambient
+
+
+def number(x):
+    return f"{x:.6f}".rstrip("0").rstrip(".") if x != 0 else "0"
+
+
+def vector(v):
+    return "[" + ", ".join(number(x) for x in v) + "]"
+
+
+def diffuse(name, albedo):
+    ambient = tuple(AMBIENT * a * s for a, s in zip(albedo, SKY))
+    return f"[materials.{name}]\nalbedo = {vector(albedo)}\nambient = {vector(ambient)}\n"
+
+
+def mirror(name, reflectance):
+    return f"[materials.{name}]\nmirror = {vector(reflectance)}\n"
+
+
+def main(out):
+    rand = GlibcRand()
+    materials = [diffuse("ground", (0.5, 0.5, 0.5))]
+    spheres = [((0, -1000, 0), 1000, "ground")]
+    for a in range(-11, 11):
+        for b in range(-11, 11):
+            choose = rand.double()
+            z = b + 0.9 * rand.double()  # g++: the last argument first
+            x = a + 0.9 * rand.double()
+            center = (x, 0.2, z)
+            if ((x - 4) ** 2 + (0.2 - 0.2) ** 2 + z**2) ** 0.5 <= 0.9:
+                continue
+            name = f"s{len(spheres):03}"
+            if choose < 0.8:
+                first, second = rand.color(), rand.color()
+                materials.append(diffuse(name, tuple(p * q for p, q in zip(first, second))))
+            elif choose < 0.95:
+                reflectance = rand.color(0.5, 1.0)
+                rand.double(0.0, 0.5)  # the fuzz, drawn and dropped
+                materials.append(mirror(name, reflectance))
+            else:
+                name = "glass"
+            spheres.append((center, 0.2, name))
+    materials.append(
+        "[materials.glass]\ntransmission = 1.0\nior = 1.5\nfresnel = true\n"
+    )
+    materials.append(diffuse("brown", (0.4, 0.2, 0.1)))
+    materials.append(mirror("bronze", (0.7, 0.6, 0.5)))
+    spheres += [((0, 1, 0), 1.0, "glass"), ((-4, 1, 0), 1.0, "brown"), ((4, 1, 0), 1.0, "bronze")]
+
+    out.write(
+        "# The cover of Ray Tracing in One Weekend (book 1, section 14.1), "
+        f"{len(spheres)} spheres.\n"
+        "# Generated by scenes/generate-one-weekend.py, which says what maps and what\n"
+        "# differs; do not edit by hand. Units: metres, W/sr, W/(m² sr).\n\n"
+        f"background = {vector(SKY)}\n\n"
+        "[render]\nwidth = 1200\nheight = 675\nspp = 10\nsampler = \"independent\"\nmax_depth = 20\n\n"
+        "[camera]\neye = [13, 2, 3]\nlook_at = [0, 0, 0]\nfov = 20\n\n"
+        "# The sun: about 2.3 W/m² on the ground at the origin.\n"
+        "[[point_lights]]\nposition = [10, 30, 10]\nintensity = 2750\n\n"
+    )
+    out.write("\n".join(materials))
+    for center, radius, material in spheres:
+        out.write(
+            f"\n[[spheres]]\ncenter = {vector(center)}\nradius = {number(radius)}\n"
+            f'material = "{material}"\n'
+        )
+
+
+if __name__ == "__main__":
+    main(sys.stdout)
