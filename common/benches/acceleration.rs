@@ -17,10 +17,16 @@ fn main() {
     divan::main();
 }
 
-const RAYS: usize = 256;
+/// Thousands of different rays: the same few hundred, repeated, let the
+/// processor's branch predictor learn the hierarchy's walk and make it look
+/// faster than it is on a render's rays.
+fn rays_for(scene: &Scene, seed: u64) -> Vec<common::ray::Ray> {
+    let count = (4_000_000 / scene.spheres.len().max(1)).clamp(256, 4096);
+    rays_into_cube(count, seed)
+}
 
 fn nearest_hits(bencher: Bencher, scene: &Scene) {
-    let rays = rays_into_cube(RAYS, 2);
+    let rays = rays_for(scene, 2);
     bencher
         .counter(divan::counter::ItemsCount::new(rays.len()))
         .bench(|| {
@@ -33,7 +39,7 @@ fn nearest_hits(bencher: Bencher, scene: &Scene) {
 }
 
 fn shadow_rays(bencher: Bencher, scene: &Scene) {
-    let rays = rays_into_cube(RAYS, 3);
+    let rays = rays_for(scene, 3);
     bencher
         .counter(divan::counter::ItemsCount::new(rays.len()))
         .bench(|| {
@@ -69,7 +75,7 @@ fn occluded_hierarchy(bencher: Bencher, count: usize) {
 mod threshold {
     use super::*;
 
-    const SMALL: [usize; 6] = [2, 4, 8, 16, 32, 64];
+    const SMALL: [usize; 7] = [8, 16, 32, 48, 64, 100, 128];
 
     #[divan::bench(args = SMALL)]
     fn hierarchy(bencher: Bencher, count: usize) {

@@ -8,8 +8,12 @@
 //!
 //! On one thread, for 10 to 100 000 random spheres filling a tenth of a
 //! cube ([`common::check::random_spheres`]), it times nearest-hit queries
-//! of rays from outside into the cube, the median of five runs, and writes
-//! `acceleration.md` (a table), `.csv` and `.svg` (a log-log plot). The
+//! of rays from outside into the cube, the fastest of seven runs (the least
+//! disturbed by whatever else the machine runs), and writes
+//! `acceleration.md` (a table), `.csv` and `.svg` (a log-log plot). It
+//! also times the camera rays of `scenes/one-weekend.toml` (the cover of
+//! Ray Tracing in One Weekend, 487 spheres, through the centres of a
+//! 240 × 135 image) both ways, into `acceleration-one-weekend.md`. The
 //! divan benchmark `cargo bench -p common --bench acceleration` measures
 //! the same thing with more statistics; this tool writes what the book
 //! includes.
@@ -23,8 +27,8 @@ use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-const COUNTS: [usize; 9] = [2, 4, 8, 16, 32, 100, 1_000, 10_000, 100_000];
-const RUNS: usize = 5;
+const COUNTS: [usize; 11] = [2, 4, 8, 16, 32, 48, 64, 100, 1_000, 10_000, 100_000];
+const RUNS: usize = 7;
 
 /// One count's measurement.
 struct Row {
@@ -35,9 +39,10 @@ struct Row {
     linear_ns: f64,
 }
 
-/// Median nanoseconds per nearest-hit query of `rays` in `scene`.
+/// Nanoseconds per nearest-hit query of `rays` in `scene`, the fastest of
+/// [`RUNS`] runs.
 fn nanoseconds_per_ray(scene: &Scene, rays: &[common::ray::Ray]) -> f64 {
-    let mut times: Vec<f64> = (0..RUNS)
+    (0..RUNS)
         .map(|_| {
             let start = Instant::now();
             let mut hits = 0u32;
@@ -47,14 +52,15 @@ fn nanoseconds_per_ray(scene: &Scene, rays: &[common::ray::Ray]) -> f64 {
             black_box(hits);
             start.elapsed().as_secs_f64() * 1e9 / rays.len() as f64
         })
-        .collect();
-    times.sort_by(f64::total_cmp);
-    times[RUNS / 2]
+        .fold(f64::INFINITY, f64::min)
 }
 
 fn measure(count: usize) -> Row {
-    // About a tenth of a second per linear run at every count.
-    let rays = rays_into_cube((2_000_000 / count).clamp(200, 20_000), 2);
+    // Thousands of different rays, so that the processor's branch
+    // predictor cannot learn their sequence (as it can for a few hundred
+    // rays repeated, which flatters the hierarchy's branchy walk); fewer
+    // for the slowest linear runs.
+    let rays = rays_into_cube((20_000_000 / count).clamp(200, 4_000), 2);
     let linear = random_spheres(count, 1, Acceleration::Linear);
     let mut hierarchy = linear.clone();
     let start = Instant::now();
@@ -67,6 +73,31 @@ fn measure(count: usize) -> Row {
         hierarchy_ns: nanoseconds_per_ray(&hierarchy, &rays),
         linear_ns: nanoseconds_per_ray(&linear, &rays),
     }
+}
+
+/// The cover scene's camera rays, nearest hits with and without the
+/// hierarchy: a markdown table.
+fn one_weekend(workspace: &Path) -> Result<String, String> {
+    let path = workspace.join("scenes/one-weekend.toml");
+    let scene = Scene::load(&path).map_err(|e| e.to_string())?;
+    let (width, height) = (240, 135);
+    let camera = scene.camera(width, height);
+    let rays: Vec<common::ray::Ray> = (0..height)
+        .flat_map(|y| (0..width).map(move |x| (x, y)))
+        .map(|(x, y)| camera.generate_ray(common::math::Vec2::new(x as f32 + 0.5, y as f32 + 0.5)))
+        .collect();
+    let mut linear = scene.clone();
+    linear.set_acceleration(Acceleration::Linear);
+    let hierarchy_ns = nanoseconds_per_ray(&scene, &rays);
+    let linear_ns = nanoseconds_per_ray(&linear, &rays);
+    Ok(format!(
+        "<div class=\"report-table\">\n\n\
+         | scene | spheres | ns/ray, hierarchy | ns/ray, linear | linear / hierarchy |\n\
+         | --- | ---: | ---: | ---: | ---: |\n\
+         | one-weekend.toml, camera rays | {} | {hierarchy_ns:.0} | {linear_ns:.0} | {:.1} |\n\n</div>\n",
+        scene.spheres.len(),
+        linear_ns / hierarchy_ns
+    ))
 }
 
 fn table(rows: &[Row]) -> String {
@@ -210,9 +241,17 @@ fn main() -> std::process::ExitCode {
             row
         })
         .collect();
+    let cover = match one_weekend(workspace) {
+        Ok(text) => text,
+        Err(message) => {
+            eprintln!("error: {message}");
+            return std::process::ExitCode::FAILURE;
+        }
+    };
     let outputs = [
         ("acceleration.md", table(&rows)),
         ("acceleration.csv", csv(&rows)),
+        ("acceleration-one-weekend.md", cover),
     ];
     for (name, text) in outputs {
         let path = folder.join(name);

@@ -22,10 +22,11 @@ pub use bounds::{Bounds3, RaySlabs};
 // ANCHOR: threshold
 /// The fewest bounded shapes (spheres, rectangles and triangles) for which
 /// a scene builds a hierarchy. Below it, testing every shape is as fast or
-/// faster, and the scene keeps the linear loops of chapter 1: measured with
-/// `cargo bench -p common --bench acceleration`, on random spheres the two
-/// cost the same at about this count (see the "Acceleration" appendix).
-pub const BVH_THRESHOLD: usize = 24;
+/// faster, and the scene keeps the linear loops of chapter 1. On random
+/// spheres and thousands of different rays the two cost the same at about
+/// this count: `cargo bench -p common --bench acceleration -- threshold`,
+/// and the table of the "Acceleration" appendix.
+pub const BVH_THRESHOLD: usize = 80;
 // ANCHOR_END: threshold
 
 /// A bounding volume hierarchy: a binary tree of boxes whose leaves list

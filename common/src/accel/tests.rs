@@ -270,11 +270,7 @@ fn every_shape_is_in_exactly_one_leaf_inside_the_leaf_box() {
 
 #[test]
 fn a_scene_under_the_threshold_keeps_the_loops_and_one_over_it_builds_a_hierarchy() {
-    let mut scene = random_scene(Layout::General, BVH_THRESHOLD + 40, 3);
-    scene.spheres.truncate(BVH_THRESHOLD - 1);
-    scene.rectangles.clear();
-    scene.triangles.clear();
-    scene.set_acceleration(Acceleration::Auto);
+    let mut scene = crate::check::random_spheres(BVH_THRESHOLD - 1, 3, Acceleration::Auto);
     assert!(scene.hierarchy().is_none());
     scene.spheres.push(scene.spheres[0].clone());
     scene.set_acceleration(Acceleration::Auto);
