@@ -156,6 +156,15 @@ done
 echo "drawing the samplers' point sets..."
 cargo run --release -q -p reference-tests --bin point-sets -- --book
 
+# The acceleration appendix: the cover of Ray Tracing in One Weekend, and
+# the time per ray against the number of shapes, with and without the
+# bounding volume hierarchy (timings: a quiet machine, as for the reports).
+# Its comparison with the book's own C++ program needs g++ and the network:
+# tests/peer/one_weekend.sh --book, run by hand.
+echo "rendering the acceleration appendix's figure and timing the hierarchy..."
+render whitted scenes/one-weekend.toml "$images/one-weekend.png" --width 600 --height 338
+cargo run --release -q -p reference-tests --bin acceleration -- --book
+
 # Speed against error for every strategy of every chapter (slow: it renders
 # each chapter's scene many times, and its converged reference once, cached
 # under target/report-cache/).
