@@ -11,7 +11,10 @@
 //! explicitly, in favour of the shape the loops would have kept: the first
 //! in the order spheres, planes, rectangles, triangles, and within a kind
 //! the first in the file. The nearest hit, and so the image, is the same
-//! either way.
+//! either way. (One tie is out of reach: the watertight triangle test
+//! compares `t` with `t_max` before its final division, so the loops may
+//! let a later triangle win a tie within one rounding of `t`, which depends
+//! on the order of the tests. No test scene shows it.)
 
 use super::{Closest, Scene};
 use crate::accel::{BVH_THRESHOLD, Bounds3, Bvh};
