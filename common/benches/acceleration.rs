@@ -7,7 +7,9 @@
 //! spheres takes a while). With the hierarchy the time should grow with the
 //! logarithm of the count, without it in proportion to the count; the
 //! `threshold` group shows where the two cross, which sets
-//! `common::accel::BVH_THRESHOLD`.
+//! `common::accel::BVH_THRESHOLD`. The number of rays per iteration falls
+//! for the largest scenes, so compare counts by the items-per-second lines
+//! (rays per second), not by the time per iteration.
 
 use common::check::{random_spheres, rays_into_cube};
 use common::scene::{Acceleration, Scene};
