@@ -13,8 +13,8 @@ mod settings;
 
 pub use counters::RayCounts;
 pub use settings::{
-    MAX_DEPTH, MAX_DIMENSION, MAX_PIXELS, MAX_SHADOW_RAYS, MAX_SPP, RenderSettings,
-    SoftShadowSettings,
+    MAX_DEPTH, MAX_DIMENSION, MAX_PIXELS, MAX_SHADOW_RAYS, MAX_SPP, MotionSettings, RenderSettings,
+    SoftShadowSettings, TimeScheme,
 };
 
 use crate::film::{Film, PixelAccumulator};

@@ -38,6 +38,8 @@ pub struct RenderSettings {
     pub seed: u64,
     /// Chapter 2's choices, if the scene makes them (its flags override them).
     pub soft_shadows: SoftShadowSettings,
+    /// Chapter 5's choices, if the scene makes them (its flags override them).
+    pub motion: MotionSettings,
 }
 
 /// The most shadow rays per visible point and light accepted.
@@ -87,6 +89,75 @@ impl SoftShadowSettings {
     }
 }
 
+// ANCHOR: time_scheme
+/// How chapter 5 gives the samples of a pixel their instants
+/// (`--time-scheme`, or `time_scheme` in `[render]`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, clap::ValueEnum, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[value(rename_all = "snake_case")]
+pub enum TimeScheme {
+    /// From the render sampler's own time dimension, permuted and jittered
+    /// per pixel (or scrambled, for sobol).
+    #[default]
+    Decorrelated,
+    /// The 2005 project's: sample `i` (sub-pixel `i`) takes time slice
+    /// `σ(i)`, with the same slices and jitter in every pixel.
+    SharedPattern,
+}
+// ANCHOR_END: time_scheme
+
+impl TimeScheme {
+    /// The name used on the command line and in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            TimeScheme::Decorrelated => "decorrelated",
+            TimeScheme::SharedPattern => "shared_pattern",
+        }
+    }
+
+    /// The sampler kind of the time dimension under this scheme, if not
+    /// the render's: the shared pattern is the fixed-pattern sampler, which
+    /// draws the same strata and jitter in every pixel.
+    pub fn time_sampler(self) -> Option<SamplerKind> {
+        match self {
+            TimeScheme::Decorrelated => None,
+            TimeScheme::SharedPattern => Some(SamplerKind::FixedPattern),
+        }
+    }
+}
+
+/// Chapter 5's strategy, as a scene's `[render]` table or chapter 5's flags
+/// choose it: each field `None` leaves the choice to the defaults.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct MotionSettings {
+    /// Distinct instants per pixel, `1..=spp`; default one per sample.
+    pub time_samples: Option<u32>,
+    /// How the instants are given to the samples.
+    pub time_scheme: Option<TimeScheme>,
+}
+
+impl MotionSettings {
+    /// Each of `self`'s choices, or else `fallback`'s (the command line's
+    /// over the scene's).
+    pub fn or(self, fallback: Self) -> Self {
+        Self {
+            time_samples: self.time_samples.or(fallback.time_samples),
+            time_scheme: self.time_scheme.or(fallback.time_scheme),
+        }
+    }
+
+    /// Checks the choices against the render's samples per pixel.
+    pub fn check(&self, spp: u32) -> Result<(), String> {
+        match self.time_samples {
+            Some(samples) if samples == 0 || samples > spp => Err(format!(
+                "time_samples (--time-samples) must be from 1 to the samples per pixel \
+                 ({spp}): each sample takes one instant, got {samples}"
+            )),
+            _ => Ok(()),
+        }
+    }
+}
+
 impl Default for RenderSettings {
     fn default() -> Self {
         Self {
@@ -98,6 +169,7 @@ impl Default for RenderSettings {
             max_depth: 5,
             seed: 0,
             soft_shadows: SoftShadowSettings::default(),
+            motion: MotionSettings::default(),
         }
     }
 }

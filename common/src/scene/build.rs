@@ -8,11 +8,12 @@
 use super::checks::*;
 use super::description::*;
 use super::messages::shortened;
+use super::motion::{AnyShape, Shutter, place};
 use super::{CameraPose, Primitive, Scene, SceneError};
 use crate::light::{PointLight, RectangleLight};
 use crate::material::{FresnelModel, Material, MaterialId, TextureId};
 use crate::math::Vec3A;
-use crate::render::{RenderSettings, SoftShadowSettings};
+use crate::render::{MotionSettings, RenderSettings, SoftShadowSettings};
 use crate::shapes::{Plane, Rectangle, Sphere, Triangle};
 use crate::texture::{Checker, ImageTexture, Texture, TextureCache};
 use std::collections::HashMap;
@@ -94,9 +95,58 @@ fn camera(description: &CameraDescription) -> Check<CameraPose> {
         eye,
         look_at,
         up,
+        shutter: shutter(description.shutter)?,
         fov_degrees: fov,
     })
 }
+
+// ANCHOR: build_motion
+/// The largest magnitude of a shutter instant accepted: far from zero an
+/// `f32` instant is too coarse to tell a shutter's instants apart.
+pub const MAX_SHUTTER_TIME: f32 = 1e6;
+
+/// Chapter 5's shutter: finite instants, `open <= close` (equal for an
+/// instant), default `[0, 1]`.
+fn shutter(interval: Option<Interval>) -> Check<Shutter> {
+    let Some(Interval([open, close])) = interval else {
+        return Ok(Shutter::default());
+    };
+    for value in [open, close] {
+        if !value.is_finite() || value.abs() > MAX_SHUTTER_TIME {
+            return Err(format!(
+                "`shutter` = [open, close] takes finite instants within \
+                 ±{MAX_SHUTTER_TIME:e}, got [{open}, {close}]"
+            ));
+        }
+    }
+    if close < open {
+        return Err(format!(
+            "`shutter` = [open, close] must not close before it opens, got [{open}, {close}]"
+        ));
+    }
+    Ok(Shutter { open, close })
+}
+
+/// Chapter 5's velocity of a shape (zero if absent): finite, and moving
+/// the shape no further than [`MAX_COORDINATE`] at any instant of the
+/// shutter.
+fn velocity(value: Option<Vector>, shutter: &Shutter) -> Check<Vec3A> {
+    let Some(value) = value else {
+        return Ok(Vec3A::ZERO);
+    };
+    let velocity = point("velocity", value)?;
+    let longest = shutter.open.abs().max(shutter.close.abs());
+    let reach = velocity.abs().max_element() * longest;
+    if reach > MAX_COORDINATE {
+        return Err(format!(
+            "`velocity` moves the shape {reach:e} m during the shutter [{}, {}], beyond \
+             {MAX_COORDINATE:e} m, the largest coordinate accepted",
+            shutter.open, shutter.close
+        ));
+    }
+    Ok(velocity)
+}
+// ANCHOR_END: build_motion
 
 fn render_settings(description: &RenderDescription) -> Check<RenderSettings> {
     let defaults = RenderSettings::default();
@@ -112,9 +162,14 @@ fn render_settings(description: &RenderDescription) -> Check<RenderSettings> {
             shadow_rays: description.shadow_rays,
             shadow_jitter: description.shadow_jitter,
         },
+        motion: MotionSettings {
+            time_samples: description.time_samples,
+            time_scheme: description.time_scheme,
+        },
         ..defaults
     };
     settings.check()?;
+    settings.motion.check(settings.spp)?;
     Ok(settings)
 }
 
@@ -310,49 +365,85 @@ pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneE
     }
     let material = |name: &str| lookup("material", &material_ids, name);
 
+    // Shapes with a velocity go to `moving` (chapter 5), the rest to
+    // their kind's array.
+    let shutter = camera.shutter;
+    let mut moving = Vec::new();
     let mut spheres = Vec::new();
     for table in &file.spheres {
-        spheres.push(builder.table("[[spheres]]", table, |d| {
+        let (primitive, velocity) = builder.table("[[spheres]]", table, |d| {
             let sphere = Sphere::new(point("center", d.center)?, length("radius", d.radius)?);
-            Ok(Primitive {
+            let primitive = Primitive {
                 shape: sphere,
                 material: material(&d.material)?,
-            })
-        })?);
+            };
+            Ok((primitive, velocity(d.velocity, &shutter)?))
+        })?;
+        place(
+            primitive,
+            velocity,
+            &mut spheres,
+            &mut moving,
+            AnyShape::Sphere,
+        );
     }
     let mut planes = Vec::new();
     for table in &file.planes {
-        planes.push(builder.table("[[planes]]", table, |d| {
+        let (primitive, velocity) = builder.table("[[planes]]", table, |d| {
             let plane = Plane::new(
                 point("point", d.point)?,
                 direction("normal", d.normal)?.normalize(),
             );
-            Ok(Primitive {
+            let primitive = Primitive {
                 shape: plane,
                 material: material(&d.material)?,
-            })
-        })?);
+            };
+            Ok((primitive, velocity(d.velocity, &shutter)?))
+        })?;
+        place(
+            primitive,
+            velocity,
+            &mut planes,
+            &mut moving,
+            AnyShape::Plane,
+        );
     }
     let mut rectangles = Vec::new();
     for table in &file.rectangles {
-        rectangles.push(builder.table("[[rectangles]]", table, |d| {
+        let (primitive, velocity) = builder.table("[[rectangles]]", table, |d| {
             let (edge_u, edge_v, _, _) = rectangle_edges(d.edge_u, d.edge_v)?;
             let rectangle = Rectangle::new(point("corner", d.corner)?, edge_u, edge_v);
-            Ok(Primitive {
+            let primitive = Primitive {
                 shape: rectangle,
                 material: material(&d.material)?,
-            })
-        })?);
+            };
+            Ok((primitive, velocity(d.velocity, &shutter)?))
+        })?;
+        place(
+            primitive,
+            velocity,
+            &mut rectangles,
+            &mut moving,
+            AnyShape::Rectangle,
+        );
     }
     let mut triangles = Vec::new();
     for table in &file.triangles {
-        triangles.push(builder.table("[[triangles]]", table, |d| {
+        let (primitive, velocity) = builder.table("[[triangles]]", table, |d| {
             let [v0, v1, v2] = triangle(d.vertices)?;
-            Ok(Primitive {
+            let primitive = Primitive {
                 shape: Triangle::new(v0, v1, v2),
                 material: material(&d.material)?,
-            })
-        })?);
+            };
+            Ok((primitive, velocity(d.velocity, &shutter)?))
+        })?;
+        place(
+            primitive,
+            velocity,
+            &mut triangles,
+            &mut moving,
+            AnyShape::Triangle,
+        );
     }
     let mut point_lights = Vec::new();
     for table in &file.point_lights {
@@ -382,6 +473,7 @@ pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneE
         planes,
         rectangles,
         triangles,
+        moving,
         point_lights,
         rectangle_lights,
         emitter_material,

@@ -6,7 +6,7 @@
 //! [`super::build`] checks the values and turns them into a [`super::Scene`].
 //! Tables are wrapped in [`Spanned`] so that errors can say where they are.
 
-pub use super::values::{Color, Vector};
+pub use super::values::{Color, Interval, Vector};
 
 use super::values::{optional_real, real, three_vertices};
 use serde::Deserialize;
@@ -74,6 +74,10 @@ pub struct RenderDescription {
     pub shadow_rays: Option<u32>,
     /// Chapter 2: `random_jitter` (default) or `constant_jitter`.
     pub shadow_jitter: Option<crate::sampling::ShadowJitter>,
+    /// Chapter 5: distinct instants per pixel, from 1 to `spp`.
+    pub time_samples: Option<u32>,
+    /// Chapter 5: `decorrelated` (default) or `shared_pattern`.
+    pub time_scheme: Option<crate::render::TimeScheme>,
 }
 
 /// `[camera]`: a pinhole camera.
@@ -87,6 +91,9 @@ pub struct CameraDescription {
     /// Roughly up; default +y.
     #[serde(default = "Vector::y")]
     pub up: Vector,
+    /// Chapter 5: the instants `[open, close]` the shutter is open;
+    /// default `[0, 1]`.
+    pub shutter: Option<Interval>,
     /// Vertical field of view in degrees.
     #[serde(deserialize_with = "real")]
     pub fov: f32,
@@ -213,6 +220,9 @@ pub struct SphereDescription {
     pub radius: f32,
     /// Material name.
     pub material: String,
+    /// Chapter 5: velocity in metres per unit of shutter time; default
+    /// zero (at rest).
+    pub velocity: Option<Vector>,
 }
 
 /// `[[planes]]`
@@ -225,6 +235,9 @@ pub struct PlaneDescription {
     pub normal: Vector,
     /// Material name.
     pub material: String,
+    /// Chapter 5: velocity in metres per unit of shutter time; default
+    /// zero (at rest).
+    pub velocity: Option<Vector>,
 }
 
 /// `[[rectangles]]`
@@ -239,6 +252,9 @@ pub struct RectangleDescription {
     pub edge_v: Vector,
     /// Material name.
     pub material: String,
+    /// Chapter 5: velocity in metres per unit of shutter time; default
+    /// zero (at rest).
+    pub velocity: Option<Vector>,
 }
 
 /// `[[triangles]]`
@@ -250,6 +266,9 @@ pub struct TriangleDescription {
     pub vertices: [Vector; 3],
     /// Material name.
     pub material: String,
+    /// Chapter 5: velocity in metres per unit of shutter time; default
+    /// zero (at rest).
+    pub velocity: Option<Vector>,
 }
 
 /// `[[point_lights]]`

@@ -18,6 +18,8 @@ pub enum SceneFeature {
     /// A finite `mirror_exponent` or `transmission_exponent`: rough
     /// reflection or refraction.
     RoughReflection,
+    /// A shape with a non-zero `velocity`: motion blur.
+    Motion,
 }
 
 impl SceneFeature {
@@ -26,6 +28,7 @@ impl SceneFeature {
         match self {
             SceneFeature::RectangleLights => 2,
             SceneFeature::RoughReflection => 3,
+            SceneFeature::Motion => 5,
         }
     }
 
@@ -34,6 +37,7 @@ impl SceneFeature {
         match self {
             SceneFeature::RectangleLights => "soft-shadows",
             SceneFeature::RoughReflection => "rough-reflection",
+            SceneFeature::Motion => "motion-blur",
         }
     }
 }
@@ -45,6 +49,7 @@ impl fmt::Display for SceneFeature {
             SceneFeature::RoughReflection => {
                 "rough reflection or refraction (a finite `mirror_exponent` or `transmission_exponent`)"
             }
+            SceneFeature::Motion => "motion blur (a shape with a non-zero `velocity`)",
         })
     }
 }
@@ -58,6 +63,9 @@ impl Scene {
         }
         if self.materials.iter().any(|material| material.is_rough()) {
             features.push(SceneFeature::RoughReflection);
+        }
+        if !self.moving.is_empty() {
+            features.push(SceneFeature::Motion);
         }
         features
     }
@@ -111,6 +119,28 @@ mod tests {
             assert_eq!(feature.binary(), "rough-reflection");
             assert!(feature.to_string().contains("mirror_exponent"));
         }
+    }
+
+    #[test]
+    fn a_velocity_needs_chapter_5_and_a_zero_one_does_not() {
+        let source = |velocity: &str| {
+            format!(
+                "[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = 40\n\
+                 [materials.m]\nalbedo = 0.5\n\
+                 [[triangles]]\nvertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n\
+                 material = \"m\"\n{velocity}\n"
+            )
+        };
+        let at_rest = Scene::parse(&source("velocity = [0, 0, 0]"), Path::new("m.toml")).unwrap();
+        assert_eq!(at_rest.required_chapter(), 1);
+        assert_eq!(at_rest.triangles.len(), 1);
+        let moving = Scene::parse(&source("velocity = [0, 0, 1e-3]"), Path::new("m.toml")).unwrap();
+        assert_eq!(moving.required_chapter(), 5);
+        assert!(moving.triangles.is_empty());
+        let feature = moving.feature_beyond(4).expect("beyond chapter 4");
+        assert_eq!(feature, SceneFeature::Motion);
+        assert_eq!(feature.binary(), "motion-blur");
+        assert!(feature.to_string().contains("velocity"));
     }
 
     #[test]

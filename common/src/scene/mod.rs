@@ -12,6 +12,7 @@ pub mod description;
 mod error;
 mod features;
 mod messages;
+pub mod motion;
 #[cfg(test)]
 mod tests;
 mod values;
@@ -19,6 +20,7 @@ mod values;
 pub use error::SceneError;
 pub use features::SceneFeature;
 pub use messages::MAX_ECHOED_CHARS;
+pub use motion::{AnyShape, Moving, Shutter};
 
 use crate::camera::Camera;
 use crate::light::{PointLight, RectangleLight};
@@ -54,6 +56,8 @@ pub struct CameraPose {
     pub look_at: Vec3A,
     /// Roughly up.
     pub up: Vec3A,
+    /// The interval the shutter is open (chapter 5).
+    pub shutter: Shutter,
     /// Vertical field of view in degrees.
     pub fov_degrees: f32,
 }
@@ -96,6 +100,9 @@ pub struct Scene {
     pub rectangles: Vec<Primitive<Rectangle>>,
     /// Triangles.
     pub triangles: Vec<Primitive<Triangle>>,
+    /// Shapes with a velocity (chapter 5), of any kind, tested after the
+    /// static ones, each in its own frame at the ray's time.
+    pub moving: Vec<Primitive<Moving>>,
     /// Point lights.
     pub point_lights: Vec<PointLight>,
     /// Rectangular area lights (chapter 2). Camera and mirror rays see
@@ -117,6 +124,7 @@ enum Closest {
     Plane(usize),
     Rectangle(usize),
     Triangle(usize),
+    Moving(usize),
     Light(usize),
 }
 
@@ -209,6 +217,13 @@ impl Scene {
                 }
             }
         }
+        // Chapter 5: the moving shapes, if any, each at the ray's time.
+        for (index, primitive) in self.moving.iter().enumerate() {
+            if let Some(hit) = primitive.shape.intersect(ray, t_max) {
+                t_max = hit.t;
+                best = Some((hit, Closest::Moving(index)));
+            }
+        }
         // Lights take part only if the scene has some (a zero-size light
         // has no area and is never hit).
         for (index, light) in self.rectangle_lights.iter().enumerate() {
@@ -233,6 +248,18 @@ impl Scene {
             Closest::Plane(i) => self.surface_hit(&self.planes[i], ray, hit),
             Closest::Rectangle(i) => self.surface_hit(&self.rectangles[i], ray, hit),
             Closest::Triangle(i) => self.surface_hit(&self.triangles[i], ray, hit),
+            Closest::Moving(i) => {
+                let primitive = &self.moving[i];
+                let textured = self.material(primitive.material).albedo_texture.is_some();
+                let (geometry, uv) = primitive.shape.surface(ray, hit, textured);
+                SurfaceHit {
+                    t: hit.t,
+                    geometry,
+                    uv,
+                    material: primitive.material,
+                    emitted: Vec3A::ZERO,
+                }
+            }
         }
         .into()
     }
@@ -275,6 +302,10 @@ impl Scene {
                     .iter()
                     .any(|p| p.shape.intersect_sheared(&sheared, t_max).is_some())
             })
+            || self
+                .moving
+                .iter()
+                .any(|p| p.shape.intersect(ray, t_max).is_some())
     }
     // ANCHOR_END: scene_intersect
 

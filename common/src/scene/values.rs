@@ -138,6 +138,21 @@ impl Vector {
     }
 }
 
+/// An interval of time, written `[start, end]` (chapter 5's shutter).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interval(pub [f32; 2]);
+
+impl<'de> Deserialize<'de> for Interval {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        const EXPECTED: &str = "an array [open, close] of two numbers";
+        let values = Vec::<Real>::deserialize(deserializer)?;
+        match values[..] {
+            [Real(start), Real(end)] => Ok(Self([start, end])),
+            _ => Err(de::Error::invalid_length(values.len(), &EXPECTED)),
+        }
+    }
+}
+
 /// A colour, written `[r, g, b]` or as one number for grey.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Color(pub [f32; 3]);

@@ -343,8 +343,19 @@ impl PixelSampler {
 
     /// The next 1D dimension of the current sample, drawn for `purpose`.
     pub fn next_1d(&mut self, purpose: Dimension) -> f32 {
+        self.next_1d_of(purpose, self.spp)
+    }
+
+    /// The next 1D dimension, drawn for `purpose` as if the pixel had only
+    /// `count` samples (`1..=spp`): sample `i` takes the value sample
+    /// `i mod count` of a `count`-sample set would, so the dimension has
+    /// `count` distinct values, each stratified among `count` strata
+    /// (chapter 5's `--time-samples`: fewer instants than samples).
+    /// `count = spp` is [`PixelSampler::next_1d`].
+    pub fn next_1d_of(&mut self, purpose: Dimension, count: u32) -> f32 {
+        debug_assert!((1..=self.spp).contains(&count));
         let dimension = self.take_dimension();
-        let (index, spp) = (self.index, self.spp);
+        let index = self.index % count;
         match self.overrides.kind(self.kind, purpose) {
             SamplerKind::Independent => independent::sample_1d(
                 self.dimension_key(SamplerKind::Independent, dimension),
@@ -353,12 +364,12 @@ impl PixelSampler {
             SamplerKind::Stratified => stratified::sample_1d(
                 self.dimension_key(SamplerKind::Stratified, dimension),
                 index,
-                spp,
+                count,
             ),
             SamplerKind::FixedPattern => stratified::sample_1d(
                 self.dimension_key(SamplerKind::FixedPattern, dimension),
                 index,
-                spp,
+                count,
             ),
             SamplerKind::Sobol => {
                 sobol::sample_1d(self.dimension_key(SamplerKind::Sobol, dimension), index)
