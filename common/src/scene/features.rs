@@ -18,6 +18,8 @@ pub enum SceneFeature {
     /// A finite `mirror_exponent` or `transmission_exponent`: rough
     /// reflection or refraction.
     RoughReflection,
+    /// A lens with a non-zero aperture in `[camera]`: depth of field.
+    DepthOfField,
     /// A shape with a non-zero `velocity`: motion blur.
     Motion,
 }
@@ -28,6 +30,7 @@ impl SceneFeature {
         match self {
             SceneFeature::RectangleLights => 2,
             SceneFeature::RoughReflection => 3,
+            SceneFeature::DepthOfField => 4,
             SceneFeature::Motion => 5,
         }
     }
@@ -37,6 +40,7 @@ impl SceneFeature {
         match self {
             SceneFeature::RectangleLights => "soft-shadows",
             SceneFeature::RoughReflection => "rough-reflection",
+            SceneFeature::DepthOfField => "depth-of-field",
             SceneFeature::Motion => "motion-blur",
         }
     }
@@ -48,6 +52,9 @@ impl fmt::Display for SceneFeature {
             SceneFeature::RectangleLights => "rectangle lights ([[rectangle_lights]])",
             SceneFeature::RoughReflection => {
                 "rough reflection or refraction (a finite `mirror_exponent` or `transmission_exponent`)"
+            }
+            SceneFeature::DepthOfField => {
+                "depth of field (a lens in [camera]: `aperture_radius` or `screen_lens`)"
             }
             SceneFeature::Motion => "motion blur (a shape with a non-zero `velocity`)",
         })
@@ -63,6 +70,9 @@ impl Scene {
         }
         if self.materials.iter().any(|material| material.is_rough()) {
             features.push(SceneFeature::RoughReflection);
+        }
+        if self.camera.lens.is_some_and(|lens| !lens.is_pinhole()) {
+            features.push(SceneFeature::DepthOfField);
         }
         if !self.moving.is_empty() {
             features.push(SceneFeature::Motion);
