@@ -159,6 +159,8 @@ impl MotionSettings {
             _ => Ok(()),
         }
     }
+}
+
 /// The most lens positions per pixel accepted (chapter 4).
 pub const MAX_LENS_SAMPLES: u32 = 1 << 16;
 

@@ -1,0 +1,26 @@
+//! `motion-blur`: renders a scene with chapter 5's tracer.
+//!
+//! `cargo run --release -p motion-blur -- scenes/closing.toml -o closing.png
+//! [--time-scheme decorrelated|shared_pattern] [--time-samples N]`, plus the
+//! earlier chapters' flags.
+
+use common::cli::{Chapter, main_with_flags};
+use motion_blur::MotionBlurFlags;
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let chapter = Chapter {
+        number: 5,
+        binary: "motion-blur",
+    };
+    main_with_flags(
+        chapter,
+        |scene, settings, progress, flags: &MotionBlurFlags| {
+            let settings = flags.settings(settings)?;
+            let tracer = flags.tracer(&settings)?;
+            Ok(motion_blur::render_with(
+                &tracer, scene, &settings, progress,
+            ))
+        },
+    )
+}
