@@ -79,6 +79,34 @@ const ROWS: &[Row] = &[
         ..DEFAULT
     },
     Row {
+        name: "motion_needs_chapter_5",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = 0.5\n\
+             [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"m\"\n\
+             velocity = [1, 0, 0]\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE: the scene has motion blur",
+            "chapter 5",
+            "cargo run --release -p motion-blur",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "zero_velocity_is_at_rest",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = 0.5\n\
+             [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"m\"\n\
+             velocity = [0, 0, 0]\n",
+            camera!(),
+            "shutter = [2, 3]\n"
+        )),
+        code: 0,
+        writes: Some("out.png"),
+        ..DEFAULT
+    },
+    Row {
         name: "zero_aperture_is_a_pinhole",
         scene: Some(concat!(
             valid!(),
@@ -615,6 +643,111 @@ const ROWS: &[Row] = &[
         name: "lens_sampler_unknown",
         scene: Some(concat!("[render]\nlens_sampler = \"halton\"\n", camera!())),
         stderr: &["SCENE:2:16: ", "unknown variant `halton`"],
+        ..DEFAULT
+    },
+    // --- Motion (chapter 5): checked in every chapter.
+    Row {
+        name: "shutter_closes_before_it_opens",
+        scene: Some(concat!(camera!(), "shutter = [1, 0]\n")),
+        stderr: &[
+            "SCENE:2:1: ",
+            "[camera]: `shutter` = [open, close] must not close before it opens, got [1, 0]",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "shutter_infinite",
+        scene: Some(concat!(camera!(), "shutter = [0, inf]\n")),
+        stderr: &[
+            "SCENE:2:1: ",
+            "`shutter` = [open, close] takes finite instants within ±1e6, got [0, inf]",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "shutter_of_three_instants",
+        scene: Some(concat!(camera!(), "shutter = [0, 0.5, 1]\n")),
+        stderr: &[
+            "SCENE:6:",
+            "invalid length 3, expected an array [open, close] of two numbers",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "velocity_nan",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = 0.5\n\
+             [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"m\"\n\
+             velocity = [nan, 0, 0]\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:3:1: ",
+            "[[spheres]]: `velocity` must be a finite number, got NaN",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "velocity_beyond_the_coordinates",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = 0.5\n\
+             [[triangles]]\nvertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\nmaterial = \"m\"\n\
+             velocity = [1e12, 0, 0]\n",
+            camera!(),
+            "shutter = [0, 10]\n"
+        )),
+        stderr: &[
+            "SCENE:3:1: ",
+            "[[triangles]]: `velocity` moves the shape 1e13 m during the shutter [0, 10]",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "velocity_of_two_numbers",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = 0.5\n\
+             [[planes]]\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\nmaterial = \"m\"\n\
+             velocity = [1, 0]\n",
+            camera!()
+        )),
+        stderr: &["SCENE:7:", "invalid length 2, expected an array [x, y, z]"],
+        ..DEFAULT
+    },
+    Row {
+        name: "velocity_on_a_light",
+        scene: Some(concat!(
+            "[[rectangle_lights]]\ncorner = [0, 4, 0]\nedge_u = [1, 0, 0]\n\
+             edge_v = [0, 0, 1]\nradiance = 5\nvelocity = [1, 0, 0]\n",
+            camera!()
+        )),
+        stderr: &["SCENE:6:", "unknown field `velocity`"],
+        ..DEFAULT
+    },
+    Row {
+        name: "time_samples_zero",
+        scene: Some(concat!("[render]\ntime_samples = 0\n", camera!())),
+        stderr: &[
+            "SCENE:1:1: ",
+            "time_samples (--time-samples) must be from 1 to the samples per pixel (16)",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "time_samples_above_spp",
+        scene: Some(concat!("[render]\nspp = 4\ntime_samples = 16\n", camera!())),
+        stderr: &[
+            "SCENE:1:1: ",
+            "per pixel (4): each sample takes one instant, got 16",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "time_scheme_unknown",
+        scene: Some(concat!("[render]\ntime_scheme = \"random\"\n", camera!())),
+        stderr: &[
+            "SCENE:2:",
+            "unknown variant `random`, expected `decorrelated` or `shared_pattern`",
+        ],
         ..DEFAULT
     },
     Row {
