@@ -8,6 +8,7 @@ use common::render::{Progress, Render, RenderSettings};
 use common::sampling::{SamplerKind, ShadowJitter, ShadowPattern};
 use common::scene::Scene;
 use depth_of_field::{DepthOfField, LensSamples};
+use motion_blur::{MotionBlur, TimeScheme};
 use rough_reflection::{GlossEstimator, GlossRays, RoughReflection};
 use soft_shadows::{Estimator, LightSampling, SoftShadows};
 use std::path::Path;
@@ -78,6 +79,7 @@ fn one_and_two_threads_give_identical_bytes_for_every_chapter_and_strategy() {
             ("rough", scene("rough-reflection.toml")),
             ("lens", scene("depth-of-field.toml")),
             ("screen lens", scene("dof-seed-128.toml")),
+            ("motion", scene("motion-soft-shadows.toml")),
         ] {
             let settings = RenderSettings {
                 width: 48,
@@ -138,6 +140,31 @@ fn one_and_two_threads_give_identical_bytes_for_every_chapter_and_strategy() {
                     label,
                     Box::new(move || {
                         whitted::render_with(&tracer, scene, settings, Progress::Quiet)
+                    }),
+                ));
+            }
+            // Chapter 5's differ only where something moves: each time
+            // scheme, and one instant per pixel.
+            let moving = scene.required_chapter() == 5;
+            for (time_scheme, time_samples) in [
+                (TimeScheme::Decorrelated, None),
+                (TimeScheme::SharedPattern, None),
+                (TimeScheme::Decorrelated, Some(1)),
+            ]
+            .into_iter()
+            .filter(|_| moving)
+            {
+                let tracer = MotionBlur {
+                    time_scheme,
+                    time_samples,
+                    ..MotionBlur::default()
+                };
+                let label = format!("motion-blur {time_scheme:?} {time_samples:?}");
+                let (scene, settings) = (&scene, &settings);
+                renders.push((
+                    label,
+                    Box::new(move || {
+                        motion_blur::render_with(&tracer, scene, settings, Progress::Quiet)
                     }),
                 ));
             }

@@ -64,11 +64,12 @@ fn every_scene_renders_finite_non_negative_pixels_with_every_chapter() {
 }
 
 /// Each chapter's default render, by chapter number.
-const CHAPTERS: [(u32, RenderFn); 4] = [
+const CHAPTERS: [(u32, RenderFn); 5] = [
     (1, whitted::render),
     (2, soft_shadows::render),
     (3, rough_reflection::render),
     (4, depth_of_field::render),
+    (5, motion_blur::render),
 ];
 
 #[test]

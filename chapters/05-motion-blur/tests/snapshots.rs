@@ -66,3 +66,8 @@ fn motion_soft_shadows_one_instant_per_pixel() {
         &["--time-samples", "1"],
     );
 }
+
+#[test]
+fn closing_scene() {
+    snapshot("closing", "closing.toml", &[]);
+}
