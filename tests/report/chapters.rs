@@ -173,6 +173,68 @@ fn chapter_3_gloss() -> Vec<ChapterStrategy> {
         .collect()
 }
 
+/// The chapter-5 strategies: decorrelated instants from each sampler,
+/// the 2005 project's shared pattern, and one instant per pixel.
+fn chapter_5_time() -> Vec<ChapterStrategy> {
+    use motion_blur::{MotionBlur, TimeScheme};
+    let strategies: [(&str, SamplerKind, TimeScheme, Option<u32>); 5] = [
+        (
+            "decorrelated, stratified",
+            SamplerKind::Stratified,
+            TimeScheme::Decorrelated,
+            None,
+        ),
+        (
+            "decorrelated, sobol",
+            SamplerKind::Sobol,
+            TimeScheme::Decorrelated,
+            None,
+        ),
+        (
+            "decorrelated, independent",
+            SamplerKind::Independent,
+            TimeScheme::Decorrelated,
+            None,
+        ),
+        (
+            "shared pattern (2005 project)",
+            SamplerKind::Stratified,
+            TimeScheme::SharedPattern,
+            None,
+        ),
+        (
+            "one instant per pixel",
+            SamplerKind::Stratified,
+            TimeScheme::Decorrelated,
+            Some(1),
+        ),
+    ];
+    strategies
+        .into_iter()
+        .map(|(name, sampler, time_scheme, time_samples)| {
+            let tracer = MotionBlur {
+                time_scheme,
+                time_samples,
+                ..MotionBlur::default()
+            };
+            let for_settings = move |settings: &RenderSettings| RenderSettings {
+                sampler,
+                ..*settings
+            };
+            let accepted = tracer.clone();
+            ChapterStrategy {
+                strategy: Strategy::new(name, move |scene, settings| {
+                    let settings = for_settings(settings);
+                    motion_blur::render_with(&tracer, scene, &settings, Progress::Quiet)
+                }),
+                accepts: Box::new(move |settings| {
+                    accepted.settings(&for_settings(settings)).check()
+                }),
+            }
+        })
+        .collect()
+}
+
 /// Every chapter with a report.
 pub fn all() -> Vec<Chapter> {
     vec![
@@ -208,6 +270,15 @@ pub fn all() -> Vec<Chapter> {
             size: (160, 120),
             reference: |scene, settings| rough_reflection::render(scene, settings, Progress::Quiet),
             strategies: chapter_3_gloss,
+        },
+        Chapter {
+            number: 5,
+            name: "chapter-5-motion-blur",
+            title: "Chapter 5: motion-blur error of a fast thin bar by time scheme",
+            scene: "scenes/motion-thin-fast.toml",
+            size: (160, 80),
+            reference: |scene, settings| motion_blur::render(scene, settings, Progress::Quiet),
+            strategies: chapter_5_time,
         },
     ]
 }
