@@ -20,7 +20,7 @@ images=book/src/images
 mkdir -p "$images"
 
 echo "building the chapter binaries and the figure tools (release)..."
-cargo build --release -q -p whitted -p soft-shadows -p rough-reflection -p reference-tests
+cargo build --release -q -p whitted -p soft-shadows -p rough-reflection -p motion-blur -p reference-tests
 
 # render CHAPTER SCENE OUTPUT [FLAGS...]: one figure, with the chapter's binary.
 render() {
@@ -151,6 +151,30 @@ for scene in scenes/rough-seed-*.toml; do
     name="$(basename "$scene" .toml)"
     render rough-reflection "$scene" "$images/$name.png" --gloss-estimator seed --gloss-rays 16
 done
+
+echo "rendering chapter 5 figures..."
+# The closing scene, the course's cover, at its own settings, keeping its
+# summary line: chapter 5's run page quotes its render time (the issue's
+# budget is 30 s on 2 cores).
+echo "  $images/closing.png <- motion-blur scenes/closing.toml (with its summary)"
+if ! cargo run --release -q -p motion-blur -- scenes/closing.toml -o "$images/closing.png" \
+    --stats 2> "$log"; then
+    cat "$log" >&2
+    exit 1
+fi
+if ! grep -E "${summary_format/whitted/motion-blur}" "$log" > "$summary" || [[ "$(wc -l < "$summary")" -ne 1 ]]; then
+    echo "render-figures: the motion-blur binary printed no single summary line in the expected format:" >&2
+    cat "$log" >&2
+    exit 1
+fi
+cp "$summary" book/src/generated/closing-summary.txt
+for scheme in shared_pattern decorrelated; do
+    render motion-blur scenes/motion-seed.toml "$images/motion-seed-$scheme.png" --time-scheme "$scheme"
+    render motion-blur scenes/motion-thin-fast.toml "$images/motion-thin-fast-$scheme.png" \
+        --time-scheme "$scheme"
+done
+render motion-blur scenes/motion-seed-two-spheres.toml "$images/motion-seed-two-spheres.png"
+render motion-blur scenes/motion-soft-shadows.toml "$images/motion-soft-shadows.png"
 
 # The sampling appendix: where each sampler puts one pixel's samples.
 echo "drawing the samplers' point sets..."
