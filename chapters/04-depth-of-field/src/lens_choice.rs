@@ -91,6 +91,7 @@ mod tests {
             eye: Vec3A::new(0.0, 1.0, -5.0),
             look_at: Vec3A::new(0.0, 1.0, 1.0),
             up: Vec3A::Y,
+            shutter: common::scene::Shutter::default(),
             fov_degrees: 40.0,
             lens,
         }
