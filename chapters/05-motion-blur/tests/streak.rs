@@ -47,9 +47,10 @@ const SPHERE: MovingSphere = MovingSphere {
 
 /// The largest difference accepted between the rendered and the analytic
 /// profile, per column: 1% of the sphere's radiance. With 1024 samples per
-/// pixel, stratified in time and over the pixel, and 10 rows per column,
-/// the profile's noise is about 0.1% (measured: largest column error
-/// 0.0016 for the stratified sampler).
+/// pixel and 10 rows per column the profile's noise is below that
+/// (measured, seed 0: largest column error 0.0022 for sobol, 0.0025 for the
+/// shared pattern, 0.0033 for stratified and 0.0088 for independent
+/// instants, which are not stratified in time and come closest).
 const TOLERANCE: f64 = 0.01;
 
 fn profile(values: &[f64], width: usize) -> Vec<f64> {
