@@ -20,6 +20,8 @@ pub enum SceneFeature {
     RoughReflection,
     /// A lens with a non-zero aperture in `[camera]`: depth of field.
     DepthOfField,
+    /// A shape with a non-zero `velocity`: motion blur.
+    Motion,
 }
 
 impl SceneFeature {
@@ -29,6 +31,7 @@ impl SceneFeature {
             SceneFeature::RectangleLights => 2,
             SceneFeature::RoughReflection => 3,
             SceneFeature::DepthOfField => 4,
+            SceneFeature::Motion => 5,
         }
     }
 
@@ -38,6 +41,7 @@ impl SceneFeature {
             SceneFeature::RectangleLights => "soft-shadows",
             SceneFeature::RoughReflection => "rough-reflection",
             SceneFeature::DepthOfField => "depth-of-field",
+            SceneFeature::Motion => "motion-blur",
         }
     }
 }
@@ -52,6 +56,7 @@ impl fmt::Display for SceneFeature {
             SceneFeature::DepthOfField => {
                 "depth of field (a lens in [camera]: `aperture_radius` or `screen_lens`)"
             }
+            SceneFeature::Motion => "motion blur (a shape with a non-zero `velocity`)",
         })
     }
 }
@@ -68,6 +73,9 @@ impl Scene {
         }
         if self.camera.lens.is_some_and(|lens| !lens.is_pinhole()) {
             features.push(SceneFeature::DepthOfField);
+        }
+        if !self.moving.is_empty() {
+            features.push(SceneFeature::Motion);
         }
         features
     }
@@ -121,6 +129,28 @@ mod tests {
             assert_eq!(feature.binary(), "rough-reflection");
             assert!(feature.to_string().contains("mirror_exponent"));
         }
+    }
+
+    #[test]
+    fn a_velocity_needs_chapter_5_and_a_zero_one_does_not() {
+        let source = |velocity: &str| {
+            format!(
+                "[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = 40\n\
+                 [materials.m]\nalbedo = 0.5\n\
+                 [[triangles]]\nvertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n\
+                 material = \"m\"\n{velocity}\n"
+            )
+        };
+        let at_rest = Scene::parse(&source("velocity = [0, 0, 0]"), Path::new("m.toml")).unwrap();
+        assert_eq!(at_rest.required_chapter(), 1);
+        assert_eq!(at_rest.triangles.len(), 1);
+        let moving = Scene::parse(&source("velocity = [0, 0, 1e-3]"), Path::new("m.toml")).unwrap();
+        assert_eq!(moving.required_chapter(), 5);
+        assert!(moving.triangles.is_empty());
+        let feature = moving.feature_beyond(4).expect("beyond chapter 4");
+        assert_eq!(feature, SceneFeature::Motion);
+        assert_eq!(feature.binary(), "motion-blur");
+        assert!(feature.to_string().contains("velocity"));
     }
 
     #[test]
