@@ -105,7 +105,9 @@ impl Scene {
                 Closest::Triangle(i) => self.triangles[i]
                     .shape
                     .intersect_sheared(sheared.as_ref().expect("triangles"), limit),
-                Closest::Plane(_) | Closest::Light(_) => unreachable!("not in the hierarchy"),
+                Closest::Plane(_) | Closest::Moving(_) | Closest::Light(_) => {
+                    unreachable!("not in the hierarchy")
+                }
             }?;
             let nearer = match best {
                 None => true,
@@ -133,7 +135,9 @@ impl Scene {
                 .shape
                 .intersect_sheared(sheared.as_ref().expect("triangles"), t_max)
                 .is_some(),
-            Closest::Plane(_) | Closest::Light(_) => unreachable!("not in the hierarchy"),
+            Closest::Plane(_) | Closest::Moving(_) | Closest::Light(_) => {
+                unreachable!("not in the hierarchy")
+            }
         })
     }
 }
