@@ -16,9 +16,57 @@
 //!   normalised lobe `(n + 1) / (2π) cos^n` around the perfect direction;
 //! - Whitted's ambient term, a constant added radiance, zero by default
 //!   because it is not physical.
+//!
+//! How a rough lobe is estimated ([`GlossEstimator`]) is chapter 3's
+//! choice; its names live here, beside the exponents they apply to, so that
+//! a scene's `[render]` table can make it. Chapter 3 says what each does.
 
 use crate::math::{Vec2, Vec3A};
 use crate::texture::Texture;
+
+// ANCHOR: gloss_estimator
+/// How a rough lobe's directions are chosen and weighted (chapter 3's
+/// `--gloss-estimator`, or `gloss_estimator` in the scene's `[render]`
+/// table).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, clap::ValueEnum, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[value(rename_all = "snake_case")]
+pub enum GlossEstimator {
+    /// The 2005 project's: the constrained region, weights `cos^n`
+    /// normalised by their sum (biased).
+    Seed,
+    /// Uniform over the hemisphere around the perfect direction, weights
+    /// `p_n / p_uniform` (unbiased, noisy for sharp lobes).
+    Uniform,
+    /// Directions drawn from the lobe `p_n` itself, weights 1 (the default).
+    #[default]
+    Importance,
+}
+// ANCHOR_END: gloss_estimator
+
+impl GlossEstimator {
+    /// Every estimator, in the order the book compares them.
+    pub const ALL: [GlossEstimator; 3] = [
+        GlossEstimator::Seed,
+        GlossEstimator::Uniform,
+        GlossEstimator::Importance,
+    ];
+
+    /// The name used on the command line and in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            GlossEstimator::Seed => "seed",
+            GlossEstimator::Uniform => "uniform",
+            GlossEstimator::Importance => "importance",
+        }
+    }
+
+    /// True when the weighted sum is divided by the sum of the weights
+    /// rather than by the number of samples (the 2005 project's ratio).
+    pub fn self_normalised(self) -> bool {
+        self == GlossEstimator::Seed
+    }
+}
 
 /// Index of a texture in [`crate::scene::Scene::textures`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -682,6 +682,36 @@ const ROWS: &[Row] = &[
         stderr: &["SCENE:1:1: ", "max_depth must be at most 64, got 100"],
         ..DEFAULT
     },
+    // Chapter 3's choices are read and checked by every chapter's binary.
+    Row {
+        name: "non_square_gloss_rays_in_file",
+        scene: Some(concat!("[render]\ngloss_rays = 10\n", camera!())),
+        stderr: &[
+            "SCENE:1:1: ",
+            "gloss_rays (--gloss-rays) must be a perfect square",
+            "got 10",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "zero_gloss_rays_in_file",
+        scene: Some(concat!("[render]\ngloss_rays = 0\n", camera!())),
+        stderr: &["SCENE:1:1: ", "from 1 to 65536", "got 0"],
+        ..DEFAULT
+    },
+    Row {
+        name: "unknown_gloss_estimator_in_file",
+        scene: Some(concat!(
+            "[render]\ngloss_estimator = \"cosine\"\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:2:19: ",
+            "unknown variant `cosine`",
+            "`seed`, `uniform`, `importance`",
+        ],
+        ..DEFAULT
+    },
     // --- Render settings on the command line.
     Row {
         name: "zero_spp",

@@ -24,27 +24,10 @@
 
 use crate::constrained_region::square_to_constrained_region;
 use crate::phong_lobe::{square_to_phong_lobe, square_to_phong_lobe_pdf};
+pub use common::material::GlossEstimator;
 use common::math::{Frame, Vec2, Vec3A};
 use common::sampling::warps::square_to_uniform_hemisphere;
 use std::f32::consts::{FRAC_PI_2, TAU};
-
-// ANCHOR: gloss_estimator
-/// How a rough lobe's directions are chosen and weighted.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, clap::ValueEnum, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-#[value(rename_all = "snake_case")]
-pub enum GlossEstimator {
-    /// The 2005 project's: the constrained region, weights `cos^n`
-    /// normalised by their sum (biased).
-    Seed,
-    /// Uniform over the hemisphere around the perfect direction, weights
-    /// `p_n / p_uniform` (unbiased, noisy for sharp lobes).
-    Uniform,
-    /// Directions drawn from the lobe `p_n` itself, weights 1 (the default).
-    #[default]
-    Importance,
-}
-// ANCHOR_END: gloss_estimator
 
 /// One direction of a lobe and its weight.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -55,33 +38,18 @@ pub struct LobeSample {
     pub weight: f32,
 }
 
-impl GlossEstimator {
-    /// Every estimator, in the order the book compares them.
-    pub const ALL: [GlossEstimator; 3] = [
-        GlossEstimator::Seed,
-        GlossEstimator::Uniform,
-        GlossEstimator::Importance,
-    ];
-
-    /// The name used on the command line and in scene files.
-    pub fn name(self) -> &'static str {
-        match self {
-            GlossEstimator::Seed => "seed",
-            GlossEstimator::Uniform => "uniform",
-            GlossEstimator::Importance => "importance",
-        }
-    }
-
-    /// True when the weighted sum is divided by the sum of the weights
-    /// rather than by the number of samples (the 2005 project's ratio).
-    pub fn self_normalised(self) -> bool {
-        self == GlossEstimator::Seed
-    }
-
-    // ANCHOR: sample
+/// What each [`GlossEstimator`] does. The names live in `common`, so that
+/// a scene's `[render]` table can choose one; what they mean is this
+/// chapter's.
+pub trait SampleLobe {
     /// The direction `u` maps to in the lobe of exponent `exponent` around
     /// the unit vector `axis`, with its weight.
-    pub fn sample(self, u: Vec2, axis: Vec3A, exponent: f32) -> LobeSample {
+    fn sample(self, u: Vec2, axis: Vec3A, exponent: f32) -> LobeSample;
+}
+
+impl SampleLobe for GlossEstimator {
+    // ANCHOR: sample
+    fn sample(self, u: Vec2, axis: Vec3A, exponent: f32) -> LobeSample {
         match self {
             GlossEstimator::Importance => LobeSample {
                 direction: square_to_phong_lobe(u, axis, exponent),

@@ -31,7 +31,7 @@ mod options;
 pub mod phong_lobe;
 mod splitting;
 
-pub use estimator::{GlossEstimator, LobeSample};
+pub use estimator::{GlossEstimator, LobeSample, SampleLobe};
 pub use options::RoughReflectionFlags;
 pub use splitting::{GlossRays, split_bounce};
 

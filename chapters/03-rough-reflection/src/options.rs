@@ -1,12 +1,10 @@
-//! Chapter 3's own command-line flags, after chapter 2's (chapter 3).
+//! Chapter 3's own command-line flags, after chapter 2's, which override
+//! the same choices in the scene's `[render]` table (chapter 3).
 
 use crate::{GlossEstimator, GlossRays, RoughReflection};
 use common::cli::Strategy;
-use common::render::RenderSettings;
+use common::render::{GlossSettings, RenderSettings};
 use soft_shadows::SoftShadowFlags;
-
-/// The most gloss rays per rough hit accepted.
-const MAX_GLOSS_RAYS: u32 = 1 << 16;
 
 /// Flags of `rough-reflection`, after the shared ones.
 #[derive(Clone, Debug, Default, clap::Args)]
@@ -14,33 +12,37 @@ pub struct RoughReflectionFlags {
     /// Chapter 2's flags, whose effects this chapter keeps.
     #[command(flatten)]
     pub soft_shadows: SoftShadowFlags,
-    /// How rough lobes are sampled: importance (default, directions from the lobe), uniform (the hemisphere, weighted by the lobe) or seed (the 2005 project's constrained region, self-normalised cos^n weights).
-    #[arg(long, value_enum, default_value_t)]
-    pub gloss_estimator: GlossEstimator,
-    /// Rays per rough hit, a perfect square k² (the 2005 project's 16 = 4x4), traced at every rough hit; default one per camera sample, stratified across the pixel.
+    /// How rough lobes are sampled: importance (default, directions from the lobe), uniform (the hemisphere, weighted by the lobe) or seed (the 2005 project's constrained region, self-normalised cos^n weights); overrides the scene.
+    #[arg(long, value_enum)]
+    pub gloss_estimator: Option<GlossEstimator>,
+    /// Rays per rough hit, a perfect square k² (the 2005 project's 16 = 4x4), traced at every rough hit; default one per camera sample, stratified across the pixel; overrides the scene.
     #[arg(long)]
     pub gloss_rays: Option<u32>,
 }
 
 impl RoughReflectionFlags {
-    /// The tracer these flags (and the scene's settings, for chapter 2's
-    /// choices) ask for.
+    /// The choices of these flags, and the scene's where they make none.
+    pub fn choices(&self, settings: &RenderSettings) -> GlossSettings {
+        let flags = GlossSettings {
+            estimator: self.gloss_estimator,
+            rays: self.gloss_rays,
+        };
+        flags.or(settings.gloss)
+    }
+
+    /// The tracer these flags and the scene's settings ask for.
     pub fn tracer(&self, settings: &RenderSettings) -> Result<RoughReflection, String> {
-        let gloss_rays = match self.gloss_rays {
+        let choices = self.choices(settings);
+        choices.check()?;
+        let gloss_rays = match choices.rays {
             None => GlossRays::CameraSample,
-            Some(rays) => {
-                let k = rays.isqrt();
-                if rays == 0 || rays > MAX_GLOSS_RAYS || k * k != rays {
-                    return Err(format!(
-                        "--gloss-rays must be a perfect square k² from 1 to {MAX_GLOSS_RAYS} (k x k cells of the lobe), got {rays}"
-                    ));
-                }
-                GlossRays::Split { strata_per_axis: k }
-            }
+            Some(rays) => GlossRays::Split {
+                strata_per_axis: rays.isqrt(),
+            },
         };
         Ok(RoughReflection {
             soft_shadows: self.soft_shadows.tracer(settings)?,
-            estimator: self.gloss_estimator,
+            estimator: choices.estimator.unwrap_or_default(),
             gloss_rays,
         })
     }
@@ -49,14 +51,15 @@ impl RoughReflectionFlags {
 impl Strategy for RoughReflectionFlags {
     /// Chapter 2's strategy and the gloss estimator, as the summary names them.
     fn strategy(&self, settings: &RenderSettings) -> Option<String> {
-        let rays = match self.gloss_rays {
+        let choices = self.choices(settings);
+        let rays = match choices.rays {
             None => "one gloss ray per camera sample".to_string(),
             Some(rays) => format!("{rays} gloss rays per rough hit"),
         };
         let soft_shadows = self.soft_shadows.strategy(settings).unwrap_or_default();
         Some(format!(
             "{soft_shadows}; {} gloss estimator, {rays}",
-            self.gloss_estimator.name()
+            choices.estimator.unwrap_or_default().name()
         ))
     }
 }
@@ -91,6 +94,32 @@ mod tests {
             .unwrap()
             .tracer(&RenderSettings::default());
         assert!(with_chapter_2.is_ok());
+    }
+
+    #[test]
+    fn the_flags_override_the_scene_and_the_scene_fills_in_the_rest() {
+        let scene = RenderSettings {
+            gloss: GlossSettings {
+                estimator: Some(GlossEstimator::Seed),
+                rays: Some(16),
+            },
+            ..RenderSettings::default()
+        };
+        let from_scene = parse(&[]).unwrap().tracer(&scene).unwrap();
+        assert_eq!(from_scene.estimator, GlossEstimator::Seed);
+        assert_eq!(
+            from_scene.gloss_rays,
+            GlossRays::Split { strata_per_axis: 4 }
+        );
+        let flags = parse(&["--gloss-estimator", "uniform"]).unwrap();
+        let mixed = flags.tracer(&scene).unwrap();
+        assert_eq!(mixed.estimator, GlossEstimator::Uniform);
+        assert_eq!(mixed.gloss_rays, GlossRays::Split { strata_per_axis: 4 });
+        let summary = flags.strategy(&scene).unwrap();
+        assert!(
+            summary.ends_with("uniform gloss estimator, 16 gloss rays per rough hit"),
+            "{summary}"
+        );
     }
 
     #[test]

@@ -38,7 +38,7 @@ fn bad_flags_fail_with_a_clear_message() {
     let (code, stderr) = run(&["--gloss-rays", "15"]);
     assert_eq!(code, Some(1));
     assert!(
-        stderr.contains("--gloss-rays must be a perfect square"),
+        stderr.contains("gloss_rays (--gloss-rays) must be a perfect square"),
         "{stderr}"
     );
     let (code, stderr) = run(&["--gloss-estimator", "cosine"]);

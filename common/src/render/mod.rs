@@ -13,8 +13,8 @@ mod settings;
 
 pub use counters::RayCounts;
 pub use settings::{
-    MAX_DEPTH, MAX_DIMENSION, MAX_PIXELS, MAX_SHADOW_RAYS, MAX_SPP, RenderSettings,
-    SoftShadowSettings,
+    GlossSettings, MAX_DEPTH, MAX_DIMENSION, MAX_GLOSS_RAYS, MAX_PIXELS, MAX_SHADOW_RAYS, MAX_SPP,
+    RenderSettings, SoftShadowSettings,
 };
 
 use crate::film::{Film, PixelAccumulator};

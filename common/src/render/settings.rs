@@ -5,6 +5,7 @@
 //! input can ask for an absurd image before anything is allocated.
 
 use crate::light::LightSampling;
+use crate::material::GlossEstimator;
 use crate::sampling::{SamplerKind, SamplerOverrides, ShadowJitter};
 
 /// The largest image width or height accepted.
@@ -38,6 +39,8 @@ pub struct RenderSettings {
     pub seed: u64,
     /// Chapter 2's choices, if the scene makes them (its flags override them).
     pub soft_shadows: SoftShadowSettings,
+    /// Chapter 3's choices, if the scene makes them (its flags override them).
+    pub gloss: GlossSettings,
 }
 
 /// The most shadow rays per visible point and light accepted.
@@ -87,6 +90,44 @@ impl SoftShadowSettings {
     }
 }
 
+/// The most gloss rays per rough hit accepted.
+pub const MAX_GLOSS_RAYS: u32 = 1 << 16;
+
+/// Chapter 3's strategy, as a scene's `[render]` table or chapter 3's flags
+/// choose it: each field `None` leaves the choice to the defaults.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct GlossSettings {
+    /// How rough lobes are sampled.
+    pub estimator: Option<GlossEstimator>,
+    /// Lobe rays per rough hit, a perfect square; `None` for one per camera
+    /// sample.
+    pub rays: Option<u32>,
+}
+
+impl GlossSettings {
+    /// Each of `self`'s choices, or else `fallback`'s (the command line's
+    /// over the scene's).
+    pub fn or(self, fallback: Self) -> Self {
+        Self {
+            estimator: self.estimator.or(fallback.estimator),
+            rays: self.rays.or(fallback.rays),
+        }
+    }
+
+    /// Checks that the number of rays is a perfect square in range.
+    pub fn check(&self) -> Result<(), String> {
+        match self.rays {
+            Some(rays) if rays == 0 || rays > MAX_GLOSS_RAYS || rays.isqrt().pow(2) != rays => {
+                Err(format!(
+                    "gloss_rays (--gloss-rays) must be a perfect square k² from 1 to \
+                     {MAX_GLOSS_RAYS} (k x k cells of the lobe), got {rays}"
+                ))
+            }
+            _ => Ok(()),
+        }
+    }
+}
+
 impl Default for RenderSettings {
     fn default() -> Self {
         Self {
@@ -98,6 +139,7 @@ impl Default for RenderSettings {
             max_depth: 5,
             seed: 0,
             soft_shadows: SoftShadowSettings::default(),
+            gloss: GlossSettings::default(),
         }
     }
 }
@@ -143,7 +185,8 @@ impl RenderSettings {
                 self.max_depth
             ));
         }
-        self.soft_shadows.check()
+        self.soft_shadows.check()?;
+        self.gloss.check()
     }
 
     /// `k` for `spp = k²` (rounded down for other values).

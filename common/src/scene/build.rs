@@ -12,7 +12,7 @@ use super::{CameraPose, Primitive, Scene, SceneError};
 use crate::light::{PointLight, RectangleLight};
 use crate::material::{FresnelModel, Material, MaterialId, TextureId};
 use crate::math::Vec3A;
-use crate::render::{RenderSettings, SoftShadowSettings};
+use crate::render::{GlossSettings, RenderSettings, SoftShadowSettings};
 use crate::shapes::{Plane, Rectangle, Sphere, Triangle};
 use crate::texture::{Checker, ImageTexture, Texture, TextureCache};
 use std::collections::HashMap;
@@ -111,6 +111,10 @@ fn render_settings(description: &RenderDescription) -> Check<RenderSettings> {
             light_sampling: description.light_sampling,
             shadow_rays: description.shadow_rays,
             shadow_jitter: description.shadow_jitter,
+        },
+        gloss: GlossSettings {
+            estimator: description.gloss_estimator,
+            rays: description.gloss_rays,
         },
         ..defaults
     };

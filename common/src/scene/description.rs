@@ -74,6 +74,11 @@ pub struct RenderDescription {
     pub shadow_rays: Option<u32>,
     /// Chapter 2: `random_jitter` (default) or `constant_jitter`.
     pub shadow_jitter: Option<crate::sampling::ShadowJitter>,
+    /// Chapter 3: `seed`, `uniform` or `importance` (default).
+    pub gloss_estimator: Option<crate::material::GlossEstimator>,
+    /// Chapter 3: lobe rays per rough hit, a perfect square; default one
+    /// per camera sample.
+    pub gloss_rays: Option<u32>,
 }
 
 /// `[camera]`: a pinhole camera.

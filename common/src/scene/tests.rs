@@ -181,3 +181,23 @@ fn chapter_2_choices_are_read_from_render_and_checked_there() {
     let error = error_in(&format!("{CAMERA}[render]\nlight_sampling = \"cosine\"\n"));
     assert!(error.message.contains("solid_angle"), "{error}");
 }
+
+#[test]
+fn chapter_3_choices_are_read_from_render_and_checked_there() {
+    let scene = Scene::parse(
+        &format!("{CAMERA}[render]\ngloss_estimator = \"seed\"\ngloss_rays = 16\n"),
+        Path::new("inline.toml"),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let choices = scene.settings.gloss;
+    assert_eq!(
+        choices.estimator,
+        Some(crate::material::GlossEstimator::Seed)
+    );
+    assert_eq!(choices.rays, Some(16));
+    let error = error_in(&format!("{CAMERA}[render]\ngloss_rays = 15\n"));
+    assert_eq!(error.location.map(|(line, _)| line), Some(5));
+    assert!(error.message.contains("perfect square"), "{error}");
+    let error = error_in(&format!("{CAMERA}[render]\ngloss_estimator = \"cosine\"\n"));
+    assert!(error.message.contains("importance"), "{error}");
+}
