@@ -77,7 +77,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:3:1: ",
             "[[rectangle_lights]]",
             "must be perpendicular",
         ],
@@ -90,7 +90,7 @@ const ROWS: &[Row] = &[
              edge_v = [0, 0, 1]\nradiance = [1, -1, 1]\n",
             camera!()
         )),
-        stderr: &["SCENE:1:1: ", "`radiance` must not be negative"],
+        stderr: &["SCENE:5:1: ", "`radiance` must not be negative"],
         ..DEFAULT
     },
     Row {
@@ -100,7 +100,7 @@ const ROWS: &[Row] = &[
              edge_v = [0, 0, 1]\nradiance = 1\nintensity = 1\n",
             camera!()
         )),
-        stderr: &["SCENE:1:1: ", "give `radiance` or `intensity`, not both"],
+        stderr: &["SCENE:5:1: ", "give `radiance` or `intensity`, not both"],
         ..DEFAULT
     },
     Row {
@@ -120,7 +120,7 @@ const ROWS: &[Row] = &[
              edge_v = [0, 0, 0]\nradiance = 1\n",
             camera!()
         )),
-        stderr: &["SCENE:1:1: ", "`edge_v` must be a non-zero vector"],
+        stderr: &["SCENE:4:1: ", "`edge_v` must be a non-zero vector"],
         ..DEFAULT
     },
     Row {
@@ -130,7 +130,7 @@ const ROWS: &[Row] = &[
              edge_v = [0, 0, 1e-20]\nintensity = 1\n",
             camera!()
         )),
-        stderr: &["SCENE:1:1: ", "`edge_u` is too short", "underflows f32"],
+        stderr: &["SCENE:3:1: ", "`edge_u` is too short", "underflows f32"],
         ..DEFAULT
     },
     // --- TOML syntax.
@@ -304,7 +304,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:4:1: ",
             "[[spheres]]: `radius` must be positive, got -1",
         ],
         ..DEFAULT
@@ -313,7 +313,7 @@ const ROWS: &[Row] = &[
         name: "nan_colour",
         scene: Some(concat!("[materials.m]\nalbedo = nan\n", camera!())),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:1: ",
             "[materials.m]: `albedo` must be a finite number, got NaN",
         ],
         ..DEFAULT
@@ -324,14 +324,14 @@ const ROWS: &[Row] = &[
             "[materials.m]\n[[spheres]]\ncenter = [0, inf, 0]\nradius = 1\nmaterial = \"m\"\n",
             camera!()
         )),
-        stderr: &["SCENE:2:1: ", "`center` must be a finite number, got inf"],
+        stderr: &["SCENE:3:1: ", "`center` must be a finite number, got inf"],
         ..DEFAULT
     },
     Row {
         name: "nan_fov",
         scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = nan\n"),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:4:1: ",
             "[camera]: `fov` must be a finite number, got NaN",
         ],
         ..DEFAULT
@@ -352,7 +352,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:1: ",
             "`albedo` is a reflectance and must lie in [0, 1], got [0.5, 1.5, 0.5]",
         ],
         ..DEFAULT
@@ -364,7 +364,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:3:1: ",
             "[[point_lights]]: `intensity` must not be negative",
         ],
         ..DEFAULT
@@ -377,7 +377,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:4:1: ",
             "[[planes]]: `normal` must be a non-zero vector",
         ],
         ..DEFAULT
@@ -389,7 +389,7 @@ const ROWS: &[Row] = &[
              edge_v = [0, 1, 0]\nmaterial = \"m\"\n",
             camera!()
         )),
-        stderr: &["SCENE:2:1: ", "`edge_u` must be a non-zero vector"],
+        stderr: &["SCENE:4:1: ", "`edge_u` must be a non-zero vector"],
         ..DEFAULT
     },
     Row {
@@ -400,7 +400,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:4:1: ",
             "`edge_u` has a component 1e20, beyond ±1e12 m",
         ],
         ..DEFAULT
@@ -413,7 +413,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:4:1: ",
             "[[rectangles]]: `edge_u` and `edge_v` must be perpendicular",
         ],
         ..DEFAULT
@@ -426,7 +426,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:3:1: ",
             "the `vertices` of a triangle must not be collinear",
         ],
         ..DEFAULT
@@ -440,9 +440,9 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:6:1: ",
+            "SCENE:8:1: ",
             "`radius` must be positive, got 0",
-            "6 | [[spheres]]",
+            "8 | radius = 0",
         ],
         ..DEFAULT
     },
@@ -451,7 +451,7 @@ const ROWS: &[Row] = &[
         name: "parallel_up",
         scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nup = [0, 0, 2]\nfov = 40\n"),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:4:1: ",
             "`up` must not be parallel to the view direction",
         ],
         ..DEFAULT
@@ -459,13 +459,13 @@ const ROWS: &[Row] = &[
     Row {
         name: "zero_up",
         scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nup = [0, 0, 0]\nfov = 40\n"),
-        stderr: &["SCENE:1:1: ", "`up` must be a non-zero vector"],
+        stderr: &["SCENE:4:1: ", "`up` must be a non-zero vector"],
         ..DEFAULT
     },
     Row {
         name: "eye_at_look_at",
         scene: Some("[camera]\neye = [0, 1, 0]\nlook_at = [0, 1, 0]\nfov = 40\n"),
-        stderr: &["SCENE:1:1: ", "`eye` and `look_at` must differ"],
+        stderr: &["SCENE:2:1: ", "`eye` and `look_at` must differ"],
         ..DEFAULT
     },
     Row {
@@ -473,19 +473,19 @@ const ROWS: &[Row] = &[
         // Finite coordinates whose distance overflows: every ray would be
         // NaN.
         scene: Some("[camera]\neye = [-3e38, 0, 0]\nlook_at = [3e38, 0, 0]\nfov = 40\n"),
-        stderr: &["SCENE:1:1: ", "`eye` has a component -3e38, beyond ±1e12 m"],
+        stderr: &["SCENE:2:1: ", "`eye` has a component -3e38, beyond ±1e12 m"],
         ..DEFAULT
     },
     Row {
         name: "fov_180",
         scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = 180\n"),
-        stderr: &["SCENE:1:1: ", "`fov`", "must be below 180, got 180"],
+        stderr: &["SCENE:4:1: ", "`fov`", "must be below 180, got 180"],
         ..DEFAULT
     },
     Row {
         name: "fov_zero",
         scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = 0\n"),
-        stderr: &["SCENE:1:1: ", "`fov` must be positive, got 0"],
+        stderr: &["SCENE:4:1: ", "`fov` must be positive, got 0"],
         ..DEFAULT
     },
     Row {
@@ -501,7 +501,7 @@ const ROWS: &[Row] = &[
             "[materials.m]\n[[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"gold\"\n",
             camera!()
         )),
-        stderr: &["SCENE:2:1: ", "unknown material `gold`; defined: `m`"],
+        stderr: &["SCENE:5:12: ", "unknown material `gold`; defined: `m`"],
         ..DEFAULT
     },
     Row {
@@ -511,7 +511,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:18: ",
             "unknown texture `marble`: the scene defines no textures",
         ],
         ..DEFAULT
@@ -523,7 +523,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:5:1: ",
             "[materials.glass]: `mirror` cannot be set with `fresnel = true`",
         ],
         ..DEFAULT
@@ -612,7 +612,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:13: ",
             "`even` is a reflectance and must lie in [0, 1]",
         ],
         ..DEFAULT
@@ -644,7 +644,7 @@ const ROWS: &[Row] = &[
         name: "zero_width_in_file",
         scene: Some(concat!("[render]\nwidth = 0\n", camera!())),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:1: ",
             "[render]: width must be between 1 and 16384 pixels, got 0",
         ],
         ..DEFAULT
@@ -653,7 +653,7 @@ const ROWS: &[Row] = &[
         name: "absurd_width_in_file",
         scene: Some(concat!("[render]\nwidth = 100000\n", camera!())),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:1: ",
             "width must be between 1 and 16384 pixels, got 100000",
         ],
         ..DEFAULT
@@ -673,13 +673,13 @@ const ROWS: &[Row] = &[
     Row {
         name: "non_square_spp_in_file",
         scene: Some(concat!("[render]\nspp = 10\n", camera!())),
-        stderr: &["SCENE:1:1: ", "spp must be a perfect square", "got 10"],
+        stderr: &["SCENE:2:1: ", "spp must be a perfect square", "got 10"],
         ..DEFAULT
     },
     Row {
         name: "deep_recursion_in_file",
         scene: Some(concat!("[render]\nmax_depth = 100\n", camera!())),
-        stderr: &["SCENE:1:1: ", "max_depth must be at most 64, got 100"],
+        stderr: &["SCENE:2:1: ", "max_depth must be at most 64, got 100"],
         ..DEFAULT
     },
     // Chapter 3's choices are read and checked by every chapter's binary.
@@ -687,7 +687,7 @@ const ROWS: &[Row] = &[
         name: "non_square_gloss_rays_in_file",
         scene: Some(concat!("[render]\ngloss_rays = 10\n", camera!())),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:1: ",
             "gloss_rays (--gloss-rays) must be a perfect square",
             "got 10",
         ],
@@ -696,7 +696,7 @@ const ROWS: &[Row] = &[
     Row {
         name: "zero_gloss_rays_in_file",
         scene: Some(concat!("[render]\ngloss_rays = 0\n", camera!())),
-        stderr: &["SCENE:1:1: ", "from 1 to 65536", "got 0"],
+        stderr: &["SCENE:2:1: ", "from 1 to 65536", "got 0"],
         ..DEFAULT
     },
     Row {
@@ -841,7 +841,7 @@ const ROWS: &[Row] = &[
         name: "failure_keeps_the_old_image",
         scene: Some(concat!("[materials.m]\nalbedo = 2\n", camera!())),
         files: &[("out.png", Content::Bytes(b"the previous render"))],
-        stderr: &["SCENE:1:1: ", "`albedo` is a reflectance"],
+        stderr: &["SCENE:2:1: ", "`albedo` is a reflectance"],
         ..DEFAULT
     },
     // --- Usage errors, reported by clap with status 2.

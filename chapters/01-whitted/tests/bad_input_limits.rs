@@ -36,23 +36,23 @@ fn overflow_rows() -> Vec<Row> {
         row(
             "huge_triangle",
             "[[triangles]]\nvertices = [[-3e19, 0, 0], [3e19, 0, 0], [0, 3e19, 0]]\nmaterial = \"m\"\n",
-            &["SCENE:3:1: ", "[[triangles]]", "beyond ±1e12 m"],
+            &["SCENE:4:1: ", "[[triangles]]", "beyond ±1e12 m"],
         ),
         row(
             "huge_rectangle",
             "[[rectangles]]\ncorner = [0, 0, 0]\nedge_u = [1.5e19, 0, 0]\nedge_v = [0, 0, 1.5e19]\nmaterial = \"m\"\n",
-            &["SCENE:3:1: ", "`edge_u` has a component 1.5e19"],
+            &["SCENE:5:1: ", "`edge_u` has a component 1.5e19"],
         ),
         row(
             "huge_sphere",
             "[[spheres]]\ncenter = [0, 0, 0]\nradius = 2e19\nmaterial = \"m\"\n",
-            &["SCENE:3:1: ", "`radius` = 2e19 is larger than 1e12 m"],
+            &["SCENE:5:1: ", "`radius` = 2e19 is larger than 1e12 m"],
         ),
         row(
             "tiny_sphere",
             "[[spheres]]\ncenter = [0, 0, 0]\nradius = 1e-25\nmaterial = \"m\"\n",
             &[
-                "SCENE:3:1: ",
+                "SCENE:5:1: ",
                 "`radius` = 1e-25 is too small: its square underflows",
             ],
         ),
@@ -64,12 +64,12 @@ fn overflow_rows() -> Vec<Row> {
         row(
             "plane_at_the_end_of_f32",
             "[[planes]]\npoint = [0, -3.4e38, 0]\nnormal = [0, 1, 0]\nmaterial = \"m\"\n",
-            &["SCENE:3:1: ", "`point` has a component -3.4e38"],
+            &["SCENE:4:1: ", "`point` has a component -3.4e38"],
         ),
         row(
             "plane_normal_underflows",
             "[[planes]]\npoint = [0, 0, 0]\nnormal = [0, 1e-30, 0]\nmaterial = \"m\"\n",
-            &["SCENE:3:1: ", "`normal` is too short", "underflows f32"],
+            &["SCENE:5:1: ", "`normal` is too short", "underflows f32"],
         ),
         row(
             "radius_beyond_f32",
@@ -84,13 +84,13 @@ fn overflow_rows() -> Vec<Row> {
         row(
             "point_light_power_overflows",
             "[[point_lights]]\nposition = [0, 5, 0]\nintensity = 3e38\n",
-            &["SCENE:3:1: ", "the light's power overflows f32"],
+            &["SCENE:5:1: ", "the light's power overflows f32"],
         ),
         row(
             "texture_frequency_1e37",
             "[textures.t]\nchecker = { even = 1, odd = 0, frequency = 1e37 }\n",
             &[
-                "SCENE:3:1: ",
+                "SCENE:4:32: ",
                 "[textures.t]",
                 "`frequency` must lie in (0, 1e6]",
             ],
@@ -98,12 +98,12 @@ fn overflow_rows() -> Vec<Row> {
         row(
             "ior_2e19",
             "[materials.glass]\ntransmission = 1\nfresnel = true\nior = 2e19\n",
-            &["SCENE:3:1: ", "`ior` must lie in [0.001, 1000]"],
+            &["SCENE:6:1: ", "`ior` must lie in [0.001, 1000]"],
         ),
         row(
             "ior_5e-20",
             "[materials.glass]\ntransmission = 1\nfresnel = true\nior = 5e-20\n",
-            &["SCENE:3:1: ", "`ior` must lie in [0.001, 1000]"],
+            &["SCENE:6:1: ", "`ior` must lie in [0.001, 1000]"],
         ),
         Row {
             name: "eye_and_look_at_too_close",
@@ -147,7 +147,7 @@ fn read_and_output_rows() -> Vec<Row> {
         Row {
             name: "texture_path_empty",
             scene: with("[textures.t]\nimage = { path = \"\" }\n"),
-            stderr: &["SCENE:3:1: ", "`path` is empty"],
+            stderr: &["SCENE:4:11: ", "`path` is empty"],
             ..DEFAULT
         },
         Row {

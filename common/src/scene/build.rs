@@ -2,11 +2,13 @@
 //!
 //! Every value is checked before anything is built: numbers must be finite,
 //! sizes positive, vectors non-zero, names must refer to something, and
-//! texture files must load. Errors carry the span of the table they are
-//! about, which [`SceneError`] turns into a line and column.
+//! texture files must load. Errors carry the span of the field they are
+//! about (found by `locate.rs`), or else of its table, which [`SceneError`]
+//! turns into a line and column.
 
 use super::checks::*;
 use super::description::*;
+use super::locate;
 use super::messages::shortened;
 use super::{CameraPose, Primitive, Scene, SceneError};
 use crate::light::{PointLight, RectangleLight};
@@ -33,15 +35,20 @@ impl Builder<'_> {
         SceneError::at(self.path, self.source, Some(span), message)
     }
 
-    /// Runs `check` on a spanned table, placing any error at the table.
+    /// Runs `check` on a spanned table, placing any error at the field the
+    /// message names, or else at the table.
     fn table<D, T>(
         &self,
         what: &str,
         table: &Spanned<D>,
         check: impl FnOnce(&D) -> Check<T>,
     ) -> Result<T, SceneError> {
-        check(table.get_ref())
-            .map_err(|message| self.error(table.span(), format!("{what}: {message}")))
+        check(table.get_ref()).map_err(|message| {
+            let span = locate::field_in_message(&message)
+                .and_then(|field| locate::field_span(self.source, table.span(), field))
+                .unwrap_or(table.span());
+            self.error(span, format!("{what}: {message}"))
+        })
     }
 }
 

@@ -114,7 +114,7 @@ mod tests {
     }
 
     #[test]
-    fn negative_or_nan_roughness_exponents_are_refused_at_their_table() {
+    fn negative_or_nan_roughness_exponents_are_refused_at_their_field() {
         for (field, value) in [
             ("mirror_exponent", "-1"),
             ("mirror_exponent", "nan"),
@@ -122,7 +122,7 @@ mod tests {
             ("transmission_exponent", "2e7"),
         ] {
             let error = scene_with(&format!("{field} = {value}")).expect_err(value);
-            assert_eq!(error.location, Some((5, 1)), "{error}");
+            assert_eq!(error.location, Some((6, 1)), "{error}");
             assert!(
                 error.message.contains(field) && error.message.contains("or be inf"),
                 "{error}"

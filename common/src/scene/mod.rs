@@ -11,6 +11,7 @@ mod checks;
 pub mod description;
 mod error;
 mod features;
+mod locate;
 mod messages;
 #[cfg(test)]
 mod tests;

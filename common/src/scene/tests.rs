@@ -1,6 +1,7 @@
 //! Where scene errors are reported: the line and column that
 //! [`Scene::parse`] gives for parse errors (at the offending key or value)
-//! and for checks made after parsing (at the table they are about).
+//! and for checks made after parsing (at the field they are about, or else
+//! at its table).
 
 use super::{Scene, SceneError};
 use std::path::Path;
@@ -52,15 +53,16 @@ fn columns_count_characters_not_bytes() {
 }
 
 #[test]
-fn a_failed_check_is_reported_at_its_table() {
-    // The second sphere, whose `[[spheres]]` header is on line 10.
+fn a_failed_check_is_reported_at_its_field() {
+    // The second sphere, whose `[[spheres]]` header is on line 10 and whose
+    // radius is on line 12; the first sphere's radius is on line 8.
     let error = error_in(&format!(
         "{CAMERA}[materials.m]\n\
          [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"m\"\n\
          [[spheres]]\ncenter = [0, 1, 0]\nradius = -2\nmaterial = \"m\"\n"
     ));
-    assert_eq!(error.location, Some((10, 1)));
-    assert_eq!(error.source_line.as_deref(), Some("[[spheres]]"));
+    assert_eq!(error.location, Some((12, 1)));
+    assert_eq!(error.source_line.as_deref(), Some("radius = -2"));
     assert!(
         error.message.contains("`radius` must be positive, got -2"),
         "{error}"
@@ -176,7 +178,7 @@ fn chapter_2_choices_are_read_from_render_and_checked_there() {
     );
     assert_eq!(choices.shadow_rays, Some(16));
     let error = error_in(&format!("{CAMERA}[render]\nshadow_rays = 10\n"));
-    assert_eq!(error.location.map(|(line, _)| line), Some(5));
+    assert_eq!(error.location, Some((6, 1)));
     assert!(error.message.contains("perfect square"), "{error}");
     let error = error_in(&format!("{CAMERA}[render]\nlight_sampling = \"cosine\"\n"));
     assert!(error.message.contains("solid_angle"), "{error}");
@@ -196,7 +198,7 @@ fn chapter_3_choices_are_read_from_render_and_checked_there() {
     );
     assert_eq!(choices.rays, Some(16));
     let error = error_in(&format!("{CAMERA}[render]\ngloss_rays = 15\n"));
-    assert_eq!(error.location.map(|(line, _)| line), Some(5));
+    assert_eq!(error.location, Some((6, 1)));
     assert!(error.message.contains("perfect square"), "{error}");
     let error = error_in(&format!("{CAMERA}[render]\ngloss_estimator = \"cosine\"\n"));
     assert!(error.message.contains("importance"), "{error}");
