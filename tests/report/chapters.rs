@@ -1,6 +1,6 @@
 //! What each chapter's report measures: its scene and its strategies.
 
-use super::measure::{Strategy, quiet};
+use super::measure::{Measurement, Strategy, quiet};
 use common::render::{Progress, Render, RenderSettings};
 use common::sampling::SamplerKind;
 use common::scene::Scene;
@@ -32,6 +32,61 @@ pub struct Chapter {
     pub reference: fn(&Scene, &RenderSettings) -> Render,
     /// The strategies compared.
     pub strategies: fn() -> Vec<ChapterStrategy>,
+    /// The tables the chapter adds to its speed-against-error table.
+    pub extras: fn(&ExtraInput) -> Result<Vec<ExtraTable>, String>,
+}
+
+/// What a chapter's extra tables are made from.
+pub struct ExtraInput<'a> {
+    /// The chapter's scene.
+    pub scene: &'a Scene,
+    /// The report's settings (size, seed), before the strategy's.
+    pub settings: &'a RenderSettings,
+    /// The speed-against-error measurements.
+    pub rows: &'a [Measurement],
+    /// Runs per timing.
+    pub runs: usize,
+    /// How the measurements were made, for the tables drawn from them.
+    pub how: &'a str,
+}
+
+/// One extra table: written as `NAME-SUFFIX.md` and `NAME-SUFFIX.csv`.
+pub struct ExtraTable {
+    /// What follows the report's name in the file names.
+    pub suffix: &'static str,
+    /// The table as markdown, ready to include in the book.
+    pub markdown: String,
+    /// The same numbers as CSV.
+    pub csv: String,
+}
+
+/// No extra tables.
+fn no_extras(_: &ExtraInput) -> Result<Vec<ExtraTable>, String> {
+    Ok(Vec::new())
+}
+
+/// Chapter 3's extra tables: the time each strategy takes to reach RMSE
+/// 0.01 and 0.002, the cost against the depth limit, and the two biases of
+/// the 2005 project's estimator where the exact answer is known.
+fn chapter_3_extras(input: &ExtraInput) -> Result<Vec<ExtraTable>, String> {
+    use super::{depth_cost, gloss_bias, time_to_error};
+    let table = |suffix, (markdown, csv)| ExtraTable {
+        suffix,
+        markdown,
+        csv,
+    };
+    Ok(vec![
+        table(
+            "time-to-error",
+            time_to_error::table(input.rows, &[0.01, 0.002], input.how),
+        ),
+        table(
+            "depth-cost",
+            depth_cost::table(input.scene, input.settings, input.runs)?,
+        ),
+        table("ratio-bias", gloss_bias::ratio_bias_table()),
+        table("region-bias", gloss_bias::region_bias_table()),
+    ])
 }
 
 /// The chapter-1 strategies: the samplers, for anti-aliasing.
@@ -123,6 +178,7 @@ fn soft_shadows_report(name: &'static str, title: &'static str, scene: &'static 
         size: (320, 240),
         reference: |scene, settings| soft_shadows::render(scene, settings, Progress::Quiet),
         strategies: chapter_2_light_sampling,
+        extras: no_extras,
     }
 }
 
@@ -184,6 +240,7 @@ pub fn all() -> Vec<Chapter> {
             size: (160, 120),
             reference: |scene, settings| whitted::render(scene, settings, Progress::Quiet),
             strategies: chapter_1_samplers,
+            extras: no_extras,
         },
         soft_shadows_report(
             "chapter-2-soft-shadows",
@@ -208,6 +265,7 @@ pub fn all() -> Vec<Chapter> {
             size: (160, 120),
             reference: |scene, settings| rough_reflection::render(scene, settings, Progress::Quiet),
             strategies: chapter_3_gloss,
+            extras: chapter_3_extras,
         },
     ]
 }

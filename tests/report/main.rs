@@ -15,10 +15,19 @@
 //! `--out`, by default `target/reports/` of the workspace, so a reader's run
 //! never overwrites the book's tracked reports. Writing into the book is
 //! the explicit `--book`, which `book/render-figures.sh` passes.
+//!
+//! A chapter may add tables of its own, written beside its report as
+//! `NAME-SUFFIX.md` and `.csv`: chapter 3 adds the time each strategy takes
+//! to reach a target error (`time_to_error.rs`), the cost against the depth
+//! limit (`depth_cost.rs`) and the biases of the 2005 project's estimator
+//! where the exact answer is known (`gloss_bias.rs`).
 
 mod chapters;
+mod depth_cost;
+mod gloss_bias;
 mod measure;
 mod output;
+mod time_to_error;
 
 use clap::Parser;
 use common::film::Film;
@@ -187,6 +196,25 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
         &out.join(format!("{}.svg", chapter.name)),
     )?;
     eprintln!("wrote {}/{}.{{csv,md,svg}}", out.display(), chapter.name);
+    let input = chapters::ExtraInput {
+        scene: &scene,
+        settings: &base,
+        rows: &rows,
+        runs: args.runs,
+        how: &how,
+    };
+    for extra in (chapter.extras)(&input)? {
+        let name = format!("{}-{}", chapter.name, extra.suffix);
+        let write = |extension: &str, text: &str| {
+            common::image_io::write_atomically(
+                &out.join(format!("{name}.{extension}")),
+                text.as_bytes(),
+            )
+        };
+        write("md", &extra.markdown)?;
+        write("csv", &extra.csv)?;
+        eprintln!("wrote {}/{name}.{{csv,md}}", out.display());
+    }
     Ok(())
 }
 
