@@ -2,7 +2,7 @@
 //! intersection test, each warp, and sample generation by every sampler.
 //! (Chapter 3's warps are benchmarked in chapter 3's crate.)
 //!
-//! `cargo bench -p common --bench hot_paths` (CI only compiles them, with
+//! `cargo bench -p common --features bench --bench hot_paths` (CI only compiles them, with
 //! `cargo bench --no-run`: timings belong to a quiet machine, not to CI).
 
 use common::math::{Vec2, Vec3A};

@@ -1,7 +1,7 @@
 //! Micro-benchmarks of chapter 3's warps, as common's `hot_paths` measures
 //! the others (sampling appendix).
 //!
-//! `cargo bench -p rough-reflection --bench warps` (CI only compiles them).
+//! `cargo bench -p rough-reflection --features bench --bench warps` (CI only compiles them).
 
 use common::math::{Vec2, Vec3A};
 use common::sampling::PixelRng;
