@@ -3,7 +3,7 @@
 //! spheres filling a tenth of a cube, rays from outside into it
 //! ([`common::check::random_spheres`]).
 //!
-//! `cargo bench -p common --bench acceleration` (the linear loop at 100 000
+//! `cargo bench -p common --features bench --bench acceleration` (the linear loop at 100 000
 //! spheres takes a while). With the hierarchy the time should grow with the
 //! logarithm of the count, without it in proportion to the count; the
 //! `threshold` group shows where the two cross, which sets

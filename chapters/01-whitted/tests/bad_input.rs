@@ -125,7 +125,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:3:1: ",
             "[[rectangle_lights]]",
             "must be perpendicular",
         ],
@@ -138,7 +138,7 @@ const ROWS: &[Row] = &[
              edge_v = [0, 0, 1]\nradiance = [1, -1, 1]\n",
             camera!()
         )),
-        stderr: &["SCENE:1:1: ", "`radiance` must not be negative"],
+        stderr: &["SCENE:5:1: ", "`radiance` must not be negative"],
         ..DEFAULT
     },
     Row {
@@ -148,7 +148,7 @@ const ROWS: &[Row] = &[
              edge_v = [0, 0, 1]\nradiance = 1\nintensity = 1\n",
             camera!()
         )),
-        stderr: &["SCENE:1:1: ", "give `radiance` or `intensity`, not both"],
+        stderr: &["SCENE:5:1: ", "give `radiance` or `intensity`, not both"],
         ..DEFAULT
     },
     Row {
@@ -168,7 +168,7 @@ const ROWS: &[Row] = &[
              edge_v = [0, 0, 0]\nradiance = 1\n",
             camera!()
         )),
-        stderr: &["SCENE:1:1: ", "`edge_v` must be a non-zero vector"],
+        stderr: &["SCENE:4:1: ", "`edge_v` must be a non-zero vector"],
         ..DEFAULT
     },
     Row {
@@ -178,7 +178,7 @@ const ROWS: &[Row] = &[
              edge_v = [0, 0, 1e-20]\nintensity = 1\n",
             camera!()
         )),
-        stderr: &["SCENE:1:1: ", "`edge_u` is too short", "underflows f32"],
+        stderr: &["SCENE:3:1: ", "`edge_u` is too short", "underflows f32"],
         ..DEFAULT
     },
     // --- TOML syntax.
@@ -352,7 +352,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:4:1: ",
             "[[spheres]]: `radius` must be positive, got -1",
         ],
         ..DEFAULT
@@ -361,7 +361,7 @@ const ROWS: &[Row] = &[
         name: "nan_colour",
         scene: Some(concat!("[materials.m]\nalbedo = nan\n", camera!())),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:1: ",
             "[materials.m]: `albedo` must be a finite number, got NaN",
         ],
         ..DEFAULT
@@ -372,14 +372,14 @@ const ROWS: &[Row] = &[
             "[materials.m]\n[[spheres]]\ncenter = [0, inf, 0]\nradius = 1\nmaterial = \"m\"\n",
             camera!()
         )),
-        stderr: &["SCENE:2:1: ", "`center` must be a finite number, got inf"],
+        stderr: &["SCENE:3:1: ", "`center` must be a finite number, got inf"],
         ..DEFAULT
     },
     Row {
         name: "nan_fov",
         scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = nan\n"),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:4:1: ",
             "[camera]: `fov` must be a finite number, got NaN",
         ],
         ..DEFAULT
@@ -400,7 +400,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:1: ",
             "`albedo` is a reflectance and must lie in [0, 1], got [0.5, 1.5, 0.5]",
         ],
         ..DEFAULT
@@ -412,7 +412,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:3:1: ",
             "[[point_lights]]: `intensity` must not be negative",
         ],
         ..DEFAULT
@@ -425,7 +425,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:4:1: ",
             "[[planes]]: `normal` must be a non-zero vector",
         ],
         ..DEFAULT
@@ -437,7 +437,7 @@ const ROWS: &[Row] = &[
              edge_v = [0, 1, 0]\nmaterial = \"m\"\n",
             camera!()
         )),
-        stderr: &["SCENE:2:1: ", "`edge_u` must be a non-zero vector"],
+        stderr: &["SCENE:4:1: ", "`edge_u` must be a non-zero vector"],
         ..DEFAULT
     },
     Row {
@@ -448,7 +448,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:4:1: ",
             "`edge_u` has a component 1e20, beyond ±1e12 m",
         ],
         ..DEFAULT
@@ -461,7 +461,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:4:1: ",
             "[[rectangles]]: `edge_u` and `edge_v` must be perpendicular",
         ],
         ..DEFAULT
@@ -474,7 +474,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:3:1: ",
             "the `vertices` of a triangle must not be collinear",
         ],
         ..DEFAULT
@@ -488,9 +488,9 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:6:1: ",
+            "SCENE:8:1: ",
             "`radius` must be positive, got 0",
-            "6 | [[spheres]]",
+            "8 | radius = 0",
         ],
         ..DEFAULT
     },
@@ -499,7 +499,7 @@ const ROWS: &[Row] = &[
         name: "parallel_up",
         scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nup = [0, 0, 2]\nfov = 40\n"),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:4:1: ",
             "`up` must not be parallel to the view direction",
         ],
         ..DEFAULT
@@ -507,13 +507,13 @@ const ROWS: &[Row] = &[
     Row {
         name: "zero_up",
         scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nup = [0, 0, 0]\nfov = 40\n"),
-        stderr: &["SCENE:1:1: ", "`up` must be a non-zero vector"],
+        stderr: &["SCENE:4:1: ", "`up` must be a non-zero vector"],
         ..DEFAULT
     },
     Row {
         name: "eye_at_look_at",
         scene: Some("[camera]\neye = [0, 1, 0]\nlook_at = [0, 1, 0]\nfov = 40\n"),
-        stderr: &["SCENE:1:1: ", "`eye` and `look_at` must differ"],
+        stderr: &["SCENE:2:1: ", "`eye` and `look_at` must differ"],
         ..DEFAULT
     },
     Row {
@@ -521,7 +521,7 @@ const ROWS: &[Row] = &[
         // Finite coordinates whose distance overflows: every ray would be
         // NaN.
         scene: Some("[camera]\neye = [-3e38, 0, 0]\nlook_at = [3e38, 0, 0]\nfov = 40\n"),
-        stderr: &["SCENE:1:1: ", "`eye` has a component -3e38, beyond ±1e12 m"],
+        stderr: &["SCENE:2:1: ", "`eye` has a component -3e38, beyond ±1e12 m"],
         ..DEFAULT
     },
     // --- The lens (chapter 4): checked in every chapter.
@@ -529,7 +529,7 @@ const ROWS: &[Row] = &[
         name: "lens_negative_aperture_radius",
         scene: Some(concat!(camera!(), "aperture_radius = -0.1\n")),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:6:1: ",
             "[camera]: `aperture_radius` must be positive, or 0 for a pinhole, got -0.1",
         ],
         ..DEFAULT
@@ -538,7 +538,7 @@ const ROWS: &[Row] = &[
         name: "lens_infinite_aperture_radius",
         scene: Some(concat!(camera!(), "aperture_radius = inf\n")),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:6:1: ",
             "`aperture_radius` must be a finite number, got inf",
         ],
         ..DEFAULT
@@ -547,7 +547,7 @@ const ROWS: &[Row] = &[
         name: "lens_huge_aperture_radius",
         scene: Some(concat!(camera!(), "aperture_radius = 1e13\n")),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:6:1: ",
             "`aperture_radius` = 1e13 is larger than 1e12 m",
         ],
         ..DEFAULT
@@ -558,14 +558,14 @@ const ROWS: &[Row] = &[
             camera!(),
             "aperture_radius = 0.1\nfocus_distance = 0\n"
         )),
-        stderr: &["SCENE:2:1: ", "`focus_distance` must be positive, got 0"],
+        stderr: &["SCENE:7:1: ", "`focus_distance` must be positive, got 0"],
         ..DEFAULT
     },
     Row {
         name: "lens_nan_focus_distance",
         scene: Some(concat!(camera!(), "focus_distance = nan\n")),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:6:1: ",
             "`focus_distance` must be a finite number, got NaN",
         ],
         ..DEFAULT
@@ -586,7 +586,7 @@ const ROWS: &[Row] = &[
             "screen_lens = { size = -1, focal_distance = 2 }\n"
         )),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:6:17: ",
             "`screen_lens.size` is the lens's side in pixels and must lie in [0, 1e6], got -1",
         ],
         ..DEFAULT
@@ -598,7 +598,7 @@ const ROWS: &[Row] = &[
             "screen_lens = { size = 16, focal_distance = 0 }\n"
         )),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:6:28: ",
             "`screen_lens.focal_distance` must be positive, got 0",
         ],
         ..DEFAULT
@@ -621,14 +621,14 @@ const ROWS: &[Row] = &[
             camera!(),
             "aperture_radius = 0.1\nscreen_lens = { size = 16, focal_distance = 2 }\n"
         )),
-        stderr: &["SCENE:2:1: ", "a camera has one lens"],
+        stderr: &["SCENE:7:1: ", "a camera has one lens"],
         ..DEFAULT
     },
     Row {
         name: "lens_samples_not_square",
         scene: Some(concat!("[render]\nlens_samples = 10\n", camera!())),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:1: ",
             "lens_samples (--lens-samples) must be a perfect square",
         ],
         ..DEFAULT
@@ -636,7 +636,7 @@ const ROWS: &[Row] = &[
     Row {
         name: "lens_samples_not_dividing_spp",
         scene: Some(concat!("[render]\nspp = 4\nlens_samples = 16\n", camera!())),
-        stderr: &["SCENE:1:1: ", "spp must be a multiple of lens_samples"],
+        stderr: &["SCENE:2:1: ", "spp must be a multiple of lens_samples"],
         ..DEFAULT
     },
     Row {
@@ -650,7 +650,7 @@ const ROWS: &[Row] = &[
         name: "shutter_closes_before_it_opens",
         scene: Some(concat!(camera!(), "shutter = [1, 0]\n")),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:6:1: ",
             "[camera]: `shutter` = [open, close] must not close before it opens, got [1, 0]",
         ],
         ..DEFAULT
@@ -659,7 +659,7 @@ const ROWS: &[Row] = &[
         name: "shutter_infinite",
         scene: Some(concat!(camera!(), "shutter = [0, inf]\n")),
         stderr: &[
-            "SCENE:2:1: ",
+            "SCENE:6:1: ",
             "`shutter` = [open, close] takes finite instants within ±1e6, got [0, inf]",
         ],
         ..DEFAULT
@@ -682,7 +682,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:3:1: ",
+            "SCENE:7:1: ",
             "[[spheres]]: `velocity` must be a finite number, got NaN",
         ],
         ..DEFAULT
@@ -697,7 +697,7 @@ const ROWS: &[Row] = &[
             "shutter = [0, 10]\n"
         )),
         stderr: &[
-            "SCENE:3:1: ",
+            "SCENE:6:1: ",
             "[[triangles]]: `velocity` moves the shape 1e13 m during the shutter [0, 10]",
         ],
         ..DEFAULT
@@ -727,7 +727,7 @@ const ROWS: &[Row] = &[
         name: "time_samples_zero",
         scene: Some(concat!("[render]\ntime_samples = 0\n", camera!())),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:1: ",
             "time_samples (--time-samples) must be from 1 to the samples per pixel (16)",
         ],
         ..DEFAULT
@@ -736,7 +736,7 @@ const ROWS: &[Row] = &[
         name: "time_samples_above_spp",
         scene: Some(concat!("[render]\nspp = 4\ntime_samples = 16\n", camera!())),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:3:1: ",
             "per pixel (4): each sample takes one instant, got 16",
         ],
         ..DEFAULT
@@ -753,13 +753,13 @@ const ROWS: &[Row] = &[
     Row {
         name: "fov_180",
         scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = 180\n"),
-        stderr: &["SCENE:1:1: ", "`fov`", "must be below 180, got 180"],
+        stderr: &["SCENE:4:1: ", "`fov`", "must be below 180, got 180"],
         ..DEFAULT
     },
     Row {
         name: "fov_zero",
         scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = 0\n"),
-        stderr: &["SCENE:1:1: ", "`fov` must be positive, got 0"],
+        stderr: &["SCENE:4:1: ", "`fov` must be positive, got 0"],
         ..DEFAULT
     },
     Row {
@@ -775,7 +775,7 @@ const ROWS: &[Row] = &[
             "[materials.m]\n[[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"gold\"\n",
             camera!()
         )),
-        stderr: &["SCENE:2:1: ", "unknown material `gold`; defined: `m`"],
+        stderr: &["SCENE:5:12: ", "unknown material `gold`; defined: `m`"],
         ..DEFAULT
     },
     Row {
@@ -785,7 +785,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:18: ",
             "unknown texture `marble`: the scene defines no textures",
         ],
         ..DEFAULT
@@ -797,7 +797,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:5:1: ",
             "[materials.glass]: `mirror` cannot be set with `fresnel = true`",
         ],
         ..DEFAULT
@@ -886,7 +886,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:13: ",
             "`even` is a reflectance and must lie in [0, 1]",
         ],
         ..DEFAULT
@@ -918,7 +918,7 @@ const ROWS: &[Row] = &[
         name: "zero_width_in_file",
         scene: Some(concat!("[render]\nwidth = 0\n", camera!())),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:1: ",
             "[render]: width must be between 1 and 16384 pixels, got 0",
         ],
         ..DEFAULT
@@ -927,7 +927,7 @@ const ROWS: &[Row] = &[
         name: "absurd_width_in_file",
         scene: Some(concat!("[render]\nwidth = 100000\n", camera!())),
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:1: ",
             "width must be between 1 and 16384 pixels, got 100000",
         ],
         ..DEFAULT
@@ -947,13 +947,43 @@ const ROWS: &[Row] = &[
     Row {
         name: "non_square_spp_in_file",
         scene: Some(concat!("[render]\nspp = 10\n", camera!())),
-        stderr: &["SCENE:1:1: ", "spp must be a perfect square", "got 10"],
+        stderr: &["SCENE:2:1: ", "spp must be a perfect square", "got 10"],
         ..DEFAULT
     },
     Row {
         name: "deep_recursion_in_file",
         scene: Some(concat!("[render]\nmax_depth = 100\n", camera!())),
-        stderr: &["SCENE:1:1: ", "max_depth must be at most 64, got 100"],
+        stderr: &["SCENE:2:1: ", "max_depth must be at most 64, got 100"],
+        ..DEFAULT
+    },
+    // Chapter 3's choices are read and checked by every chapter's binary.
+    Row {
+        name: "non_square_gloss_rays_in_file",
+        scene: Some(concat!("[render]\ngloss_rays = 10\n", camera!())),
+        stderr: &[
+            "SCENE:2:1: ",
+            "gloss_rays (--gloss-rays) must be a perfect square",
+            "got 10",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "zero_gloss_rays_in_file",
+        scene: Some(concat!("[render]\ngloss_rays = 0\n", camera!())),
+        stderr: &["SCENE:2:1: ", "from 1 to 65536", "got 0"],
+        ..DEFAULT
+    },
+    Row {
+        name: "unknown_gloss_estimator_in_file",
+        scene: Some(concat!(
+            "[render]\ngloss_estimator = \"cosine\"\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:2:19: ",
+            "unknown variant `cosine`",
+            "`seed`, `uniform`, `importance`",
+        ],
         ..DEFAULT
     },
     // --- Render settings on the command line.
@@ -1085,7 +1115,7 @@ const ROWS: &[Row] = &[
         name: "failure_keeps_the_old_image",
         scene: Some(concat!("[materials.m]\nalbedo = 2\n", camera!())),
         files: &[("out.png", Content::Bytes(b"the previous render"))],
-        stderr: &["SCENE:1:1: ", "`albedo` is a reflectance"],
+        stderr: &["SCENE:2:1: ", "`albedo` is a reflectance"],
         ..DEFAULT
     },
     // --- Usage errors, reported by clap with status 2.

@@ -13,8 +13,9 @@ mod settings;
 
 pub use counters::RayCounts;
 pub use settings::{
-    MAX_DEPTH, MAX_DIMENSION, MAX_LENS_SAMPLES, MAX_PIXELS, MAX_SHADOW_RAYS, MAX_SPP,
-    MotionSettings, RenderSettings, SoftShadowSettings, TimeScheme, check_lens_samples,
+    GlossSettings, MAX_DEPTH, MAX_DIMENSION, MAX_GLOSS_RAYS, MAX_LENS_SAMPLES, MAX_PIXELS,
+    MAX_SHADOW_RAYS, MAX_SPP, MotionSettings, RenderSettings, SoftShadowSettings, TimeScheme,
+    check_lens_samples,
 };
 
 use crate::film::{Film, PixelAccumulator};

@@ -13,6 +13,7 @@ mod checks;
 pub mod description;
 mod error;
 mod features;
+mod locate;
 mod messages;
 pub mod motion;
 #[cfg(test)]
