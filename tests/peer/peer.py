@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """Time to equal error against Mitsuba 3, on the same machine, in one run.
 
-Translates a chapter-2 scene into Mitsuba's scene dict (`translate.py`),
-renders one converged image with each renderer and checks that the two agree
-(the test of the translation), takes their mean as the reference, then times
-Mitsuba's `direct` integrator at 16 and 256 spp and our `soft-shadows` binary
-at a ladder of spp in several configurations, interleaved, for a few seeds.
+Translates a chapter-2 scene, or a chapter-4 scene with a thin lens, into
+Mitsuba's scene dict (`translate.py`), renders one converged image with each
+renderer and checks that the two agree (the test of the translation), takes
+their mean as the reference, then times Mitsuba's `direct` integrator at 16
+and 256 spp and our chapter's binary (`soft-shadows`, or `depth-of-field`
+for a scene with a lens) at a ladder of spp in several configurations,
+interleaved, for a few seeds.
 For each configuration it prints the time ours takes to reach Mitsuba's
 16-spp and 256-spp RMSE (log-log interpolation between the two rungs that
 bracket it) as a ratio to Mitsuba's time: below 1 is faster. Times are render
@@ -15,6 +17,8 @@ warm-up render that compiles Mitsuba's kernels.
 Install once:  tests/peer/install.sh
 Run:           python3 tests/peer/peer.py            (writes target/peer/)
 For the book:  python3 tests/peer/peer.py --book     (writes book/src/reports/)
+Chapter 4:     python3 tests/peer/peer.py --book --scene scenes/thin-lens.toml
+The table goes to peer-mitsuba-SCENE.md, SCENE the scene file's stem.
 """
 
 import argparse
@@ -31,13 +35,24 @@ import translate  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-#: Our configurations: a name for the table and the flags it adds.
-CONFIGURATIONS = [
-    ("default (solid angle, stratified)", []),
-    ("`--sampler sobol`", ["--sampler", "sobol"]),
-    ("`--light-sampling area`", ["--light-sampling", "area"]),
-    ("area, `--sampler sobol`", ["--light-sampling", "area", "--sampler", "sobol"]),
-]
+#: Per chapter binary, our configurations: a name for the table and the
+#: flags it adds.
+CONFIGURATIONS = {
+    "soft-shadows": [
+        ("default (solid angle, stratified)", []),
+        ("`--sampler sobol`", ["--sampler", "sobol"]),
+        ("`--light-sampling area`", ["--light-sampling", "area"]),
+        ("area, `--sampler sobol`", ["--light-sampling", "area", "--sampler", "sobol"]),
+    ],
+    # Chapter 4 adds the lens points' source to chapter 2's choices (its
+    # fixed 16-point pattern needs spp a multiple of 16, which 4 is not).
+    "depth-of-field": [
+        ("default (solid angle, stratified)", []),
+        ("`--sampler sobol`", ["--sampler", "sobol"]),
+        ("`--lens-sampler independent`", ["--lens-sampler", "independent"]),
+        ("`--light-sampling area`", ["--light-sampling", "area"]),
+    ],
+}
 #: Our spp ladder (perfect squares, for the stratified sampler).
 OUR_SPP = [4, 16, 64, 256, 1024]
 #: The spp at which Mitsuba sets the targets.
@@ -64,7 +79,9 @@ def parse_arguments():
     parser.add_argument(
         "--check-only", action="store_true", help="stop after the translation's check"
     )
-    parser.add_argument("--binary", help="our soft-shadows binary (default: build it with cargo)")
+    parser.add_argument(
+        "--binary", help="our chapter's binary for the scene (default: build it with cargo)"
+    )
     parser.add_argument("--out", default="target/peer", help="output directory")
     parser.add_argument(
         "--book", action="store_true", help="write the table to book/src/reports/ instead"
@@ -130,7 +147,8 @@ class Mitsuba:
 
 
 class Ours:
-    """Our chapter-2 binary; each render writes a linear EXR."""
+    """Our chapter binary (`soft-shadows` or `depth-of-field`); each render
+    writes a linear EXR."""
 
     SUMMARY = re.compile(r" in ([0-9.]+) s,")
 
@@ -146,6 +164,13 @@ class Ours:
         output = subprocess.run(command, check=True, capture_output=True, text=True)
         seconds = float(self.SUMMARY.search(output.stderr + output.stdout).group(1))
         return mitsuba.read_exr(self.exr), seconds
+
+
+def chapter_binary(description):
+    """Our binary for a scene: chapter 4's if its camera has a lens (the
+    fields of chapter 4's `[camera]`), else chapter 2's."""
+    lens_fields = {"aperture_radius", "focus_distance", "aperture", "screen_lens"}
+    return "depth-of-field" if lens_fields & set(description["camera"]) else "soft-shadows"
 
 
 def time_to_reach(points, target):
@@ -176,11 +201,21 @@ def main():
     render_table = description.get("render", {})
     width = args.width or render_table.get("width", 320)
     height = args.height or render_table.get("height", 240)
+    mitsuba = Mitsuba(args.threads, args.mitsuba_integrator)
+    # Refuse an untranslatable scene before building or rendering anything.
+    try:
+        scene_dict = translate.translate(
+            mitsuba.mi, description, width, height, 1, 0, mitsuba.integrator
+        )
+    except translate.Untranslatable as error:
+        sys.exit(f"{args.scene}: Mitsuba cannot render the same model: {error}")
+    sensor_type = scene_dict["sensor"]["type"]
+    package = chapter_binary(description)
+    configurations = CONFIGURATIONS[package]
     binary = args.binary
     if binary is None:
-        subprocess.run(["cargo", "build", "--release", "-q", "-p", "soft-shadows"], check=True)
-        binary = "target/release/soft-shadows"
-    mitsuba = Mitsuba(args.threads, args.mitsuba_integrator)
+        subprocess.run(["cargo", "build", "--release", "-q", "-p", package], check=True)
+        binary = f"target/release/{package}"
     ours = Ours(binary, args.scene, args.threads, width, height, args.out)
     load_before = os.getloadavg()[0]
 
@@ -210,13 +245,13 @@ def main():
 
     # Interleaved: every seed renders every point of both renderers in turn.
     mitsuba_runs = {spp: [] for spp in TARGET_SPP}
-    our_runs = {(name, spp): [] for name, _ in CONFIGURATIONS for spp in OUR_SPP}
+    our_runs = {(name, spp): [] for name, _ in configurations for spp in OUR_SPP}
     for seed in range(args.seeds):
         for spp in OUR_SPP:
             if spp in TARGET_SPP:
                 image, seconds = mitsuba.render(description, width, height, spp, seed)
                 mitsuba_runs[spp].append((seconds, mitsuba.rmse(image, reference)))
-            for name, flags in CONFIGURATIONS:
+            for name, flags in configurations:
                 image, seconds = ours.render(mitsuba, flags, spp, seed)
                 our_runs[name, spp].append((seconds, mitsuba.rmse(image, reference)))
             print(f"seed {seed}, {spp} spp done", file=sys.stderr)
@@ -230,8 +265,8 @@ def main():
     lines = [
         f"Generated by `{command}`. "
         f"Scene `{args.scene}` at {width}x{height}, {args.threads} threads, median of "
-        f"{args.seeds} seeds; Mitsuba 3.9.1 `llvm_ad_rgb`, `direct` integrator "
-        f"({args.mitsuba_integrator}), stratified sampler. Load average "
+        f"{args.seeds} seeds; ours `{package}`; Mitsuba 3.9.1 `llvm_ad_rgb`, `direct` integrator "
+        f"({args.mitsuba_integrator}), `{sensor_type}` sensor, stratified sampler. Load average "
         f"{load_before:.1f} before, {load_after:.1f} after.",
         "",
         "| Mitsuba | " + " | ".join(f"{spp} spp" for spp in TARGET_SPP) + " |",
@@ -245,7 +280,7 @@ def main():
         "| ours | " + " | ".join(f"to {spp}-spp RMSE" for spp in TARGET_SPP) + " |",
         "| --- | " + " | ".join("---" for _ in TARGET_SPP) + " |",
     ]
-    for name, _ in CONFIGURATIONS:
+    for name, _ in configurations:
         points = [median(our_runs[name, spp]) for spp in OUR_SPP]
         cells = []
         for spp in TARGET_SPP:
@@ -261,7 +296,8 @@ def main():
     ]
     table = "\n".join(lines) + "\n"
     print(table)
-    path = os.path.join(out, "peer-mitsuba.md")
+    stem = os.path.splitext(os.path.basename(args.scene))[0]
+    path = os.path.join(out, f"peer-mitsuba-{stem}.md")
     with open(path, "w") as file:
         file.write(table)
     print(f"wrote {path}", file=sys.stderr)

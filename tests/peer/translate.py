@@ -4,10 +4,13 @@ Only the part of the format that Mitsuba's `direct` integrator renders with
 the same model is translated: spheres, rectangles and planes with diffuse
 albedo (Lambert, albedo / pi), rectangle lights of uniform radiance (one-sided,
 emitting along edge_u x edge_v) and point lights (intensity, inverse-square
-falloff), and the pinhole camera with its vertical field of view. Anything
-else (textures, Phong highlights, mirrors, glass, ambient terms, triangles,
-zero-size lights, a background colour) raises `Untranslatable` naming the
-field, rather than rendering something that only looks like the same scene.
+falloff), the pinhole camera with its vertical field of view, and chapter
+4's thin lens with a disk aperture (Mitsuba's `thinlens` sensor, see
+`sensor`). Anything else (textures, Phong highlights, mirrors and chapter
+3's rough lobes, glass, ambient terms, triangles, zero-size lights, a
+background colour, the square aperture, the 2005 project's screen lens)
+raises `Untranslatable` naming the field, rather than rendering something
+that only looks like the same scene.
 
 An infinite plane becomes a square of side `2 * PLANE_HALF_SIZE` centred
 under the camera: so far out that its edge receives no measurable light.
@@ -62,7 +65,18 @@ def rectangle_transform(mi, corner, edge_u, edge_v):
     return mi.ScalarTransform4f(rows)
 
 
+#: Fields of a material that are lobes Mitsuba has no plugin for here: the
+#: Phong lobe and chapter 3's rough mirror and refraction (Phong lobes about
+#: the mirror direction) would each need a BSDF plugin written for them.
+PHONG_LOBES = ("specular", "exponent", "mirror_exponent", "transmission_exponent")
+
+
 def diffuse(name, material):
+    lobes = [field for field in PHONG_LOBES if field in material]
+    if lobes:
+        raise Untranslatable(
+            f"material {name!r}: {', '.join(lobes)} (a Phong lobe; Mitsuba has no plugin for it)"
+        )
     unsupported = sorted(set(material) - {"albedo"})
     if unsupported:
         raise Untranslatable(f"material {name!r}: {', '.join(unsupported)} (only `albedo`)")
@@ -78,6 +92,52 @@ def load(path):
         return tomllib.load(file)
 
 
+def sensor(mi, camera, film, sampler):
+    """Our camera as Mitsuba's `perspective` sensor, or `thinlens` for a thin
+    lens with a disk aperture.
+
+    Mitsuba's `thinlens` (src/sensors/thinlens.cpp) takes `aperture_radius`
+    and `focus_distance` with our meanings: it samples the aperture disk
+    with the concentric map, in the lens plane through the eye, and aims at
+    `near_p * (focus_distance / near_p.z)`, the point where the pinhole ray
+    meets the plane z = focus_distance in camera space. So its focus
+    distance is along the view axis, as ours is (a plane of focus, not a
+    sphere). It differs only in starting rays at its near clip (1 cm along
+    the ray), which no scene here has anything in front of. A zero radius
+    is a pinhole for us and a warning for it, so it gets `perspective`.
+    """
+    if "screen_lens" in camera:
+        raise Untranslatable(
+            "`camera.screen_lens` (the 2005 project's screen lens, whose rays start on "
+            "the image plane) has no Mitsuba sensor"
+        )
+    if camera.get("aperture", "disk") != "disk":
+        raise Untranslatable(
+            f"`camera.aperture = {camera['aperture']!r}`: "
+            "Mitsuba's thinlens has a disk aperture only"
+        )
+    eye, look_at = camera["eye"], camera["look_at"]
+    result = {
+        "type": "perspective",
+        "fov": float(camera["fov"]),
+        "fov_axis": "y",
+        "to_world": mi.ScalarTransform4f().look_at(
+            origin=eye, target=look_at, up=camera.get("up", [0, 1, 0])
+        ),
+        "film": film,
+        "sampler": sampler,
+    }
+    if camera.get("aperture_radius", 0.0) > 0.0:
+        # Our default focus distance: from the eye to look_at.
+        look_at_distance = math.sqrt(sum(x * x for x in sub(look_at, eye)))
+        result.update(
+            type="thinlens",
+            aperture_radius=float(camera["aperture_radius"]),
+            focus_distance=float(camera.get("focus_distance", look_at_distance)),
+        )
+    return result
+
+
 def translate(mi, scene, width, height, spp, seed, integrator):
     """The Mitsuba scene dict for `scene` (a parsed TOML table), rendered at
     `width` x `height` with `spp` samples of Mitsuba's stratified sampler."""
@@ -85,26 +145,19 @@ def translate(mi, scene, width, height, spp, seed, integrator):
         if scene.get(key):
             raise Untranslatable(f"`{key}` is not translated")
     camera = scene["camera"]
+    film = {
+        "type": "hdrfilm",
+        "width": width,
+        "height": height,
+        "pixel_format": "rgb",
+        # Our film averages the samples in each pixel: a box filter.
+        "rfilter": {"type": "box"},
+    }
+    sampler = {"type": "stratified", "sample_count": spp, "seed": seed}
     result = {
         "type": "scene",
         "integrator": integrator,
-        "sensor": {
-            "type": "perspective",
-            "fov": float(camera["fov"]),
-            "fov_axis": "y",
-            "to_world": mi.ScalarTransform4f().look_at(
-                origin=camera["eye"], target=camera["look_at"], up=camera.get("up", [0, 1, 0])
-            ),
-            "film": {
-                "type": "hdrfilm",
-                "width": width,
-                "height": height,
-                "pixel_format": "rgb",
-                # Our film averages the samples in each pixel: a box filter.
-                "rfilter": {"type": "box"},
-            },
-            "sampler": {"type": "stratified", "sample_count": spp, "seed": seed},
-        },
+        "sensor": sensor(mi, camera, film, sampler),
     }
     materials = {name: diffuse(name, m) for name, m in scene.get("materials", {}).items()}
     for index, sphere in enumerate(scene.get("spheres", [])):
