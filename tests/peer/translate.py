@@ -73,13 +73,14 @@ PHONG_LOBES = ("specular", "exponent", "mirror_exponent", "transmission_exponent
 
 def diffuse(name, material):
     lobes = [field for field in PHONG_LOBES if field in material]
+    others = sorted(set(material) - {"albedo"} - set(lobes))
+    reasons = []
     if lobes:
-        raise Untranslatable(
-            f"material {name!r}: {', '.join(lobes)} (a Phong lobe; Mitsuba has no plugin for it)"
-        )
-    unsupported = sorted(set(material) - {"albedo"})
-    if unsupported:
-        raise Untranslatable(f"material {name!r}: {', '.join(unsupported)} (only `albedo`)")
+        reasons.append(f"{', '.join(lobes)} (Phong lobes; Mitsuba has no plugin for them)")
+    if others:
+        reasons.append(f"{', '.join(others)} (only `albedo`)")
+    if reasons:
+        raise Untranslatable(f"material {name!r}: {', '.join(reasons)}")
     # Two-sided, as our shading uses the side the ray arrives from.
     return {
         "type": "twosided",
@@ -140,10 +141,19 @@ def sensor(mi, camera, film, sampler):
 
 def translate(mi, scene, width, height, spp, seed, integrator):
     """The Mitsuba scene dict for `scene` (a parsed TOML table), rendered at
-    `width` x `height` with `spp` samples of Mitsuba's stratified sampler."""
-    for key in ("background", "textures", "triangles"):
-        if scene.get(key):
-            raise Untranslatable(f"`{key}` is not translated")
+    `width` x `height` with `spp` samples of Mitsuba's stratified sampler.
+    Raises `Untranslatable` naming every field it cannot translate, not only
+    the first."""
+    refused = [f"`{key}` is not translated" for key in ("background", "textures", "triangles")
+               if scene.get(key)]
+
+    def attempt(make, *arguments):
+        """`make(*arguments)`, or None with its refusal noted."""
+        try:
+            return make(*arguments)
+        except Untranslatable as error:
+            refused.append(str(error))
+
     camera = scene["camera"]
     film = {
         "type": "hdrfilm",
@@ -157,9 +167,9 @@ def translate(mi, scene, width, height, spp, seed, integrator):
     result = {
         "type": "scene",
         "integrator": integrator,
-        "sensor": sensor(mi, camera, film, sampler),
+        "sensor": attempt(sensor, mi, camera, film, sampler),
     }
-    materials = {name: diffuse(name, m) for name, m in scene.get("materials", {}).items()}
+    materials = {name: attempt(diffuse, name, m) for name, m in scene.get("materials", {}).items()}
     for index, sphere in enumerate(scene.get("spheres", [])):
         result[f"sphere_{index}"] = {
             "type": "sphere",
@@ -193,7 +203,8 @@ def translate(mi, scene, width, height, spp, seed, integrator):
         }
     for index, light in enumerate(scene.get("rectangle_lights", [])):
         if "radiance" not in light or "intensity" in light or "normal" in light:
-            raise Untranslatable("a rectangle light is translated only when given by `radiance`")
+            refused.append("a rectangle light is translated only when given by `radiance`")
+            continue
         result[f"rectangle_light_{index}"] = {
             "type": "rectangle",
             "to_world": rectangle_transform(mi, light["corner"], light["edge_u"], light["edge_v"]),
@@ -207,4 +218,6 @@ def translate(mi, scene, width, height, spp, seed, integrator):
             "position": light["position"],
             "intensity": rgb(light["intensity"]),
         }
+    if refused:
+        raise Untranslatable("; ".join(refused))
     return result
