@@ -41,12 +41,10 @@ fn main() {
             data.extend(rgb.map(linear_to_srgb8));
         }
     }
-    let image = image::RgbImage::from_raw(width, height, data).expect("size matches");
-    let mut bytes = std::io::Cursor::new(Vec::new());
-    image
-        .write_to(&mut bytes, image::ImageFormat::Png)
+    let mut bytes = Vec::new();
+    common::image_io::png::encode_rgb8_png(&mut bytes, width, height, &data)
         .expect("PNG encoding cannot fail in memory");
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenes/textures/grid.png");
-    write_atomically(&path, bytes.get_ref()).unwrap_or_else(|e| panic!("{e}"));
+    write_atomically(&path, &bytes).unwrap_or_else(|e| panic!("{e}"));
     println!("wrote {}", path.display());
 }

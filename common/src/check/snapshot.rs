@@ -15,6 +15,7 @@
 
 use crate::film::Film;
 use crate::image_io::linear_to_srgb8;
+use crate::image_io::png::{decode_rgb8_png, encode_rgb8_png};
 use crate::math::Vec3A;
 use crate::stats::false_colour_difference;
 use std::fmt::Write;
@@ -121,9 +122,10 @@ pub fn check_snapshot(
         .as_deref()
         .and_then(stored_body)
         .is_some_and(|body| body.trim_end() == text.trim_end());
-    let old = image::open(stored_png).ok().map(|image| image.to_rgb8());
+    // The stored PNG: (width, height, sRGB bytes).
+    let old = decode_rgb8_png(stored_png, 1 << 26).ok();
     if unchanged {
-        let in_sync = old.as_ref().is_some_and(|old| old.as_raw() == &srgb);
+        let in_sync = old.as_ref().is_some_and(|(_, _, old)| *old == srgb);
         if !in_sync {
             if std::env::var_os("CI").is_none_or(|v| v == "false" || v == "0") {
                 save_png(stored_png, film, &srgb)?;
@@ -146,10 +148,10 @@ pub fn check_snapshot(
     save_png(&folder.join("new.png"), film, &srgb)?;
     let [r, g, b] = mean(&film.pixels);
     let summary = match &old {
-        Some(old) if old.dimensions() == (film.width, film.height) => {
+        Some((width, height, old)) if (*width, *height) == (film.width, film.height) => {
             let old_pixels: Vec<Vec3A> = old
-                .pixels()
-                .map(|p| Vec3A::from_array(p.0.map(crate::image_io::srgb_to_linear)))
+                .chunks_exact(3)
+                .map(|p| Vec3A::from_array([p[0], p[1], p[2]].map(crate::image_io::srgb_to_linear)))
                 .collect();
             let differing = old_pixels.iter().zip(&film.pixels).filter(|(o, n)| {
                 o.to_array().map(linear_to_srgb8) != n.to_array().map(linear_to_srgb8)
@@ -185,9 +187,7 @@ pub fn check_snapshot(
                     str::to_owned,
                 );
             let stale = match stored.as_deref().and_then(stored_body) {
-                Some(body)
-                    if !body.contains(&hash_line(old.width(), old.height(), old.as_raw())) =>
-                {
+                Some(body) if !body.contains(&hash_line(*width, *height, old)) => {
                     " (the stored PNG does not match the stored hash: it is stale)"
                 }
                 _ => "",
@@ -245,7 +245,9 @@ macro_rules! assert_render_snapshot {
 
 /// Writes the exact sRGB bytes as an 8-bit PNG.
 fn save_png(path: &Path, film: &Film, srgb: &[u8]) -> Result<(), String> {
-    image::save_buffer(path, srgb, film.width, film.height, image::ColorType::Rgb8)
+    let mut bytes = Vec::new();
+    encode_rgb8_png(&mut bytes, film.width, film.height, srgb)
+        .and_then(|()| std::fs::write(path, bytes).map_err(|e| e.to_string()))
         .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 

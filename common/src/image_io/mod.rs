@@ -6,10 +6,12 @@
 //! file beside the target and renamed over it, so an interrupted render
 //! never leaves half a file.
 
+pub mod png;
 mod srgb;
 mod write;
 
 pub use srgb::{linear_to_srgb, linear_to_srgb8, srgb_to_linear};
 pub use write::{
-    ImageFormat, encode_linear_image, read_linear_image, write_atomically, write_linear_image,
+    ImageFormat, MAX_READ_PIXELS, encode_linear_image, read_linear_image, write_atomically,
+    write_linear_image,
 };

@@ -1,6 +1,6 @@
 //! Writing linear images as PNG or EXR, atomically, and reading them back.
 
-use super::srgb::linear_to_srgb8;
+use super::srgb::{linear_to_srgb8, srgb_to_linear};
 use crate::math::Vec3A;
 use std::fs;
 use std::io::{BufWriter, Cursor, Seek, Write};
@@ -80,8 +80,8 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
 
 /// Encodes a linear RGB image (row-major, top row first) in `format` into
 /// `writer`. The EXR is written straight from `pixels` by the exr crate,
-/// without the flat copy of the image that the image crate needs, so a
-/// render's largest images cost no more memory to write than they hold.
+/// without a flat copy of the image, so a render's largest images cost no
+/// more memory to write than they hold.
 fn encode_into<W: Write + Seek>(
     writer: &mut W,
     width: u32,
@@ -94,15 +94,11 @@ fn encode_into<W: Write + Seek>(
     }
     match format {
         ImageFormat::Png => {
-            let data = pixels
+            let rgb: Vec<u8> = pixels
                 .iter()
                 .flat_map(|p| p.to_array().map(linear_to_srgb8))
                 .collect();
-            let image = image::RgbImage::from_raw(width, height, data)
-                .ok_or("pixel count does not match the size")?;
-            image
-                .write_to(writer, image::ImageFormat::Png)
-                .map_err(|e| format!("cannot encode the image: {e}"))
+            super::png::encode_rgb8_png(writer, width, height, &rgb)
         }
         ImageFormat::Exr => {
             use exr::prelude::{Image, SpecificChannels, WritableImage};
@@ -145,33 +141,80 @@ pub fn write_linear_image(
     })
 }
 
+/// The most pixels [`read_linear_image`] accepts: the largest image a
+/// render may write (8192 × 8192), so a corrupt or hostile header cannot
+/// make it allocate without bound.
+pub const MAX_READ_PIXELS: u64 = 8192 * 8192;
+
 /// Reads a PNG (decoded from sRGB) or EXR (linear) image as linear RGB.
 pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> {
     let format = ImageFormat::from_path(path)?;
-    let fail = |e: image::ImageError| format!("cannot read {}: {e}", path.display());
-    let mut reader = image::ImageReader::open(path)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    let mut limits = image::Limits::default();
-    limits.max_alloc = Some(2 * 1024 * 1024 * 1024);
-    reader.limits(limits);
-    let decoded = reader
-        .with_guessed_format()
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    let decoded = decoded.decode().map_err(fail)?;
-    let (width, height) = (decoded.width(), decoded.height());
-    let pixels = match format {
-        ImageFormat::Png => decoded
-            .into_rgb8()
-            .pixels()
-            .map(|p| Vec3A::from_array(p.0.map(super::srgb_to_linear)))
-            .collect(),
-        ImageFormat::Exr => decoded
-            .into_rgb32f()
-            .pixels()
-            .map(|p| Vec3A::from_array(p.0))
-            .collect(),
+    let fail = |e: String| format!("cannot read {}: {e}", path.display());
+    let too_large = |width: u64, height: u64| {
+        (width * height > MAX_READ_PIXELS).then(|| {
+            fail(format!(
+                "its {width}x{height} pixels are more than the limit of {MAX_READ_PIXELS} \
+                 (8192x8192)"
+            ))
+        })
     };
-    Ok((width, height, pixels))
+    match format {
+        ImageFormat::Png => {
+            let (width, height) = super::png::png_size(path).map_err(fail)?;
+            if let Some(message) = too_large(width.into(), height.into()) {
+                return Err(message);
+            }
+            let max_bytes = 3 * MAX_READ_PIXELS as usize + (1 << 20);
+            let (width, height, rgb) =
+                super::png::decode_rgb8_png(path, max_bytes).map_err(fail)?;
+            let pixels = rgb
+                .chunks_exact(3)
+                .map(|p| {
+                    Vec3A::new(
+                        srgb_to_linear(p[0]),
+                        srgb_to_linear(p[1]),
+                        srgb_to_linear(p[2]),
+                    )
+                })
+                .collect();
+            Ok((width, height, pixels))
+        }
+        ImageFormat::Exr => {
+            use exr::prelude::{ReadChannels, ReadLayers, read};
+            // The header first: its size bounds what the pixels will take.
+            let meta = exr::meta::MetaData::read_from_file(path, false)
+                .map_err(|e| fail(e.to_string()))?;
+            let header = meta
+                .headers
+                .first()
+                .ok_or_else(|| fail("no layer".into()))?;
+            let size = header.layer_size;
+            if let Some(message) = too_large(size.width() as u64, size.height() as u64) {
+                return Err(message);
+            }
+            let image = read()
+                .no_deep_data()
+                .largest_resolution_level()
+                .rgba_channels(
+                    |resolution, _| {
+                        let (width, height) = (resolution.width(), resolution.height());
+                        (width, vec![Vec3A::ZERO; width * height])
+                    },
+                    |(width, pixels): &mut (usize, Vec<Vec3A>),
+                     position: exr::math::Vec2<usize>,
+                     (r, g, b, _): (f32, f32, f32, f32)| {
+                        pixels[position.y() * *width + position.x()] = Vec3A::new(r, g, b);
+                    },
+                )
+                .first_valid_layer()
+                .all_attributes()
+                .from_file(path)
+                .map_err(|e| fail(e.to_string()))?;
+            let size = image.layer_data.size;
+            let (_, pixels) = image.layer_data.channel_data.pixels;
+            Ok((size.width() as u32, size.height() as u32, pixels))
+        }
+    }
 }
 
 #[cfg(test)]

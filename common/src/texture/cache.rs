@@ -8,6 +8,7 @@
 //! checking each file's size from its header before decoding it.
 
 use super::image_texture::{MAX_TEXTURE_SIZE, Texels, TextureLoadError};
+use crate::image_io::png::{decode_rgb8_png, png_size};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -36,22 +37,17 @@ impl TextureCache {
         if let Some(texels) = self.decoded.get(&key) {
             return Ok(Arc::clone(texels));
         }
-        let open = || {
-            // Texels are decoded as 8-bit sRGB: a float format such as EXR
-            // would be clamped and wrongly gamma-decoded, so only PNG is
-            // accepted.
-            let mut reader = image::ImageReader::open(path).map_err(|e| fail(e.to_string()))?;
-            reader.set_format(image::ImageFormat::Png);
-            let mut limits = image::Limits::default();
-            limits.max_image_width = Some(MAX_TEXTURE_SIZE);
-            limits.max_image_height = Some(MAX_TEXTURE_SIZE);
-            limits.max_alloc = Some(512 * 1024 * 1024);
-            reader.limits(limits);
-            Ok(reader)
-        };
-        let (width, height) = open()?.into_dimensions().map_err(|e| fail(e.to_string()))?;
+        // Texels are decoded as 8-bit sRGB: a float format such as EXR would
+        // be clamped and wrongly gamma-decoded, so only PNG is accepted.
+        let (width, height) = png_size(path).map_err(fail)?;
         if width == 0 || height == 0 {
             return Err(fail("the image is empty".into()));
+        }
+        if width > MAX_TEXTURE_SIZE || height > MAX_TEXTURE_SIZE {
+            return Err(fail(format!(
+                "it is {width}x{height} texels, more than the limit of \
+                 {MAX_TEXTURE_SIZE}x{MAX_TEXTURE_SIZE}"
+            )));
         }
         let count = u64::from(width) * u64::from(height);
         if self.texels + count > MAX_TEXTURE_TEXELS {
@@ -61,14 +57,11 @@ impl TextureCache {
                 self.texels + count
             )));
         }
-        let decoded = open()?
-            .decode()
-            .map_err(|e| fail(e.to_string()))?
-            .into_rgb8();
+        let (width, height, srgb) = decode_rgb8_png(path, 512 * 1024 * 1024).map_err(fail)?;
         let texels = Arc::new(Texels {
             width,
             height,
-            srgb: decoded.into_raw(),
+            srgb,
         });
         self.texels += count;
         self.decoded.insert(key, Arc::clone(&texels));
@@ -88,10 +81,10 @@ mod tests {
     use super::*;
 
     fn png(width: u32, height: u32) -> Vec<u8> {
-        let image = image::RgbImage::from_pixel(width, height, image::Rgb([10, 200, 30]));
-        let mut bytes = std::io::Cursor::new(Vec::new());
-        image.write_to(&mut bytes, image::ImageFormat::Png).unwrap();
-        bytes.into_inner()
+        let rgb = [10, 200, 30].repeat((width * height) as usize);
+        let mut bytes = Vec::new();
+        crate::image_io::png::encode_rgb8_png(&mut bytes, width, height, &rgb).unwrap();
+        bytes
     }
 
     #[test]
