@@ -92,19 +92,29 @@ pub enum LightSampling {
     /// Uniform over the light's area (the 2005 project's scheme).
     Area,
     /// Uniform over the solid angle the light covers (Ureña et al. 2013).
-    #[default]
     SolidAngle,
+    /// At each shading point, solid angle where the light is near enough
+    /// for area sampling's weight to vary much across it, area elsewhere,
+    /// where the two are about as good and area sampling is cheaper
+    /// (chapter 2's `LightSampler::new`).
+    #[default]
+    Adaptive,
 }
 
 impl LightSampling {
-    /// Both strategies.
-    pub const ALL: [LightSampling; 2] = [LightSampling::Area, LightSampling::SolidAngle];
+    /// Every strategy.
+    pub const ALL: [LightSampling; 3] = [
+        LightSampling::Area,
+        LightSampling::SolidAngle,
+        LightSampling::Adaptive,
+    ];
 
     /// The name used on the command line and in scene files.
     pub fn name(self) -> &'static str {
         match self {
             LightSampling::Area => "area",
             LightSampling::SolidAngle => "solid_angle",
+            LightSampling::Adaptive => "adaptive",
         }
     }
 }

@@ -39,15 +39,16 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 #: flags it adds.
 CONFIGURATIONS = {
     "soft-shadows": [
-        ("default (solid angle, stratified)", []),
+        ("default (adaptive, stratified)", []),
         ("`--sampler sobol`", ["--sampler", "sobol"]),
+        ("`--light-sampling solid_angle`", ["--light-sampling", "solid_angle"]),
         ("`--light-sampling area`", ["--light-sampling", "area"]),
         ("area, `--sampler sobol`", ["--light-sampling", "area", "--sampler", "sobol"]),
     ],
     # Chapter 4 adds the lens points' source to chapter 2's choices (its
     # fixed 16-point pattern needs spp a multiple of 16, which 4 is not).
     "depth-of-field": [
-        ("default (solid angle, stratified)", []),
+        ("default (adaptive, stratified)", []),
         ("`--sampler sobol`", ["--sampler", "sobol"]),
         ("`--lens-sampler independent`", ["--lens-sampler", "independent"]),
         ("`--light-sampling area`", ["--light-sampling", "area"]),

@@ -128,7 +128,12 @@ fn chapter_2_light_sampling() -> Vec<ChapterStrategy> {
     use common::sampling::{ShadowJitter, ShadowPattern};
     use soft_shadows::{Estimator, LightSampling, SoftShadows};
     let per_point = |jitter, seed| Estimator::ShadowRays(ShadowPattern::new(jitter, 4, seed));
-    let strategies: [(&str, LightSampling, Option<ShadowJitter>); 5] = [
+    let strategies: [(&str, LightSampling, Option<ShadowJitter>); 6] = [
+        (
+            "1 per sample, adaptive (default)",
+            LightSampling::Adaptive,
+            None,
+        ),
         ("1 per sample, solid angle", LightSampling::SolidAngle, None),
         ("1 per sample, area", LightSampling::Area, None),
         (

@@ -54,10 +54,11 @@ pub struct SoftShadows {
 }
 
 impl Default for SoftShadows {
-    /// Solid-angle sampling, one light sample per camera sample.
+    /// Adaptive light sampling (solid angle near a light, area far from
+    /// it), one light sample per camera sample.
     fn default() -> Self {
         Self {
-            light_sampling: LightSampling::SolidAngle,
+            light_sampling: LightSampling::Adaptive,
             estimator: Estimator::CameraSample,
         }
     }

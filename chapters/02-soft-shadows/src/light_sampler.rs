@@ -14,6 +14,18 @@
 //!
 //! A sampler returns `1 / p_ω`, which stays finite (it goes to zero) where
 //! `p_ω` would overflow: at grazing angles and for far lights.
+//!
+//! The two estimates differ only by their weight: area sampling's
+//! `1 / p_ω = A cos θ_light / d² = A |z| / d³` (`z` the distance to the
+//! light's plane) changes from point to point of the light, solid-angle
+//! sampling's `Ω` does not. Where the light is far for its size, that
+//! weight hardly changes, the two are about equally noisy and area sampling
+//! is the cheaper (it needs no set-up). The default, adaptive, therefore
+//! decides at every shading point from the ratio of the distances to the
+//! light's farthest and nearest points, which bounds the weight's spread
+//! (`(d_far / d_near)³`): solid angle above [`ADAPTIVE_DISTANCE_RATIO`],
+//! area below. Each shading point uses one unbiased estimator, so the
+//! image is unbiased whichever it picks.
 
 pub use common::light::LightSampling;
 use common::light::RectangleLight;
@@ -22,6 +34,41 @@ use common::sampling::warps::{
     RectangleFrame, SphericalRectangle, square_to_rectangle, square_to_rectangle_pdf,
 };
 use common::shapes::Rectangle;
+
+// ANCHOR: adaptive_threshold
+/// Adaptive light sampling samples by solid angle where the light's
+/// farthest point is more than this many times as far as its nearest, so
+/// that area sampling's weight would vary by more than this ratio cubed
+/// (8) across the light. Chosen by measuring the efficiency
+/// `1 / (MSE · time)` of ratios from 1.1 to 5 on chapter 2's three scenes
+/// (the book's "Area or solid angle" page): at 2 it is within 6% of the
+/// better of pure area and pure solid-angle sampling on each; at 1.5 the
+/// 4 m light at 4 m loses a third (solid angle where it does not pay), at
+/// 2.5 and above the near light loses a quarter (area where it does not).
+pub const ADAPTIVE_DISTANCE_RATIO: f32 = 2.0;
+// ANCHOR_END: adaptive_threshold
+
+// ANCHOR: distance_ratio
+/// The squares of the distances from `reference` to the nearest and the
+/// farthest point of `rectangle`: the nearest is the reference's
+/// projection clamped to the rectangle, the farthest the corner opposite
+/// the quadrant the projection falls in. Area sampling's weight `|z| / d³`
+/// is largest at the one and smallest at the other.
+pub fn nearest_and_farthest_squared(rectangle: &Rectangle, reference: Vec3A) -> (f32, f32) {
+    let offset = reference - rectangle.corner;
+    // The projection's parameters along the (perpendicular) edges.
+    let u = offset.dot(rectangle.edge_u) / rectangle.edge_u.length_squared();
+    let v = offset.dot(rectangle.edge_v) / rectangle.edge_v.length_squared();
+    let nearest = rectangle.edge_u * u.clamp(0.0, 1.0) + rectangle.edge_v * v.clamp(0.0, 1.0);
+    let far_u = if u < 0.5 { 1.0 } else { 0.0 };
+    let far_v = if v < 0.5 { 1.0 } else { 0.0 };
+    let farthest = rectangle.edge_u * far_u + rectangle.edge_v * far_v;
+    (
+        (offset - nearest).length_squared(),
+        (offset - farthest).length_squared(),
+    )
+}
+// ANCHOR_END: distance_ratio
 
 /// A point on the light and the inverse of its direction's density.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -64,15 +111,23 @@ impl LightSampler {
         if light.is_point() || !in_front {
             return None;
         }
-        match strategy {
-            LightSampling::Area => Some(LightSampler::Area {
+        let by_solid_angle = match strategy {
+            LightSampling::Area => false,
+            LightSampling::SolidAngle => true,
+            LightSampling::Adaptive => {
+                let (nearest, farthest) = nearest_and_farthest_squared(&rectangle, reference);
+                farthest > ADAPTIVE_DISTANCE_RATIO * ADAPTIVE_DISTANCE_RATIO * nearest
+            }
+        };
+        if by_solid_angle {
+            // The light's frame was computed once, when the scene was built.
+            SphericalRectangle::from_frame(reference, &light.frame).map(LightSampler::SolidAngle)
+        } else {
+            Some(LightSampler::Area {
                 rectangle,
                 reference,
                 area_pdf: square_to_rectangle_pdf(&rectangle),
-            }),
-            // The light's frame was computed once, when the scene was built.
-            LightSampling::SolidAngle => SphericalRectangle::from_frame(reference, &light.frame)
-                .map(LightSampler::SolidAngle),
+            })
         }
     }
 

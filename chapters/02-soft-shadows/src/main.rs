@@ -1,7 +1,7 @@
 //! `soft-shadows`: renders a scene with chapter 2's tracer.
 //!
 //! `cargo run --release -p soft-shadows -- scenes/soft-shadows.toml -o soft.png
-//! [--light-sampling area|solid_angle] [--shadow-rays 16 [--shadow-jitter random_jitter|constant_jitter]]`
+//! [--light-sampling area|solid_angle|adaptive] [--shadow-rays 16 [--shadow-jitter random_jitter|constant_jitter]]`
 
 use common::cli::{Chapter, main_with_flags};
 use soft_shadows::SoftShadowFlags;

@@ -9,7 +9,7 @@ use common::sampling::{ShadowJitter, ShadowPattern};
 /// Flags of `soft-shadows`, after the shared ones.
 #[derive(Clone, Debug, Default, clap::Args)]
 pub struct SoftShadowFlags {
-    /// How points on rectangle lights are chosen: uniform by solid angle (default) or by area (the 2005 project's); overrides the scene.
+    /// How points on rectangle lights are chosen: uniform by area (the 2005 project's), by solid angle, or adaptive (default: solid angle near a light, area far from it); overrides the scene.
     #[arg(long, value_enum)]
     pub light_sampling: Option<LightSampling>,
     /// Shadow rays per visible point and light, a perfect square k² (the 2005 project's 16 = 4x4); default one per camera sample, stratified across the pixel; overrides the scene.
@@ -78,7 +78,7 @@ mod tests {
         let default = SoftShadowFlags::default().strategy(&settings).unwrap();
         assert_eq!(
             default,
-            "solid_angle light sampling, one shadow ray per camera sample"
+            "adaptive light sampling, one shadow ray per camera sample"
         );
         let project = SoftShadowFlags {
             light_sampling: Some(LightSampling::Area),

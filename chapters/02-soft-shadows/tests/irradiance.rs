@@ -15,8 +15,10 @@ use soft_shadows::{LightSampler, LightSampling};
 use std::f64::consts::PI;
 use support::{lambert_irradiance, mean_and_standard_error, sidak_critical_z};
 
-/// Random configurations, each compared for both strategies.
+/// Random configurations, each compared for every strategy.
 const CASES: u32 = 64;
+/// The proptest's comparisons: every strategy in every configuration.
+const COMPARISONS: usize = LightSampling::ALL.len() * CASES as usize;
 /// Light samples per estimate.
 const SAMPLES: usize = 20_000;
 /// Family-wise significance of the proptest's comparisons.
@@ -138,8 +140,8 @@ proptest! {
     /// over it, and normals in any direction (so the light may be grazing,
     /// straddle the horizon or be below it). Each strategy's mean of
     /// 20 000 estimates must lie within z standard errors of Lambert's
-    /// formula, z Sidak-corrected for 2 x 64 comparisons at a family-wise
-    /// alpha of 0.01 (z = 3.95).
+    /// formula, z Sidak-corrected for 3 x 64 comparisons at a family-wise
+    /// alpha of 0.01 (z = 4.04).
     #[test]
     fn each_strategy_is_unbiased(
         log_width in -2.0f32..1.0,
@@ -161,7 +163,7 @@ proptest! {
         prop_assume!(normal.length() > 1e-2);
         let normal = normal.normalize();
         let exact = lambert_irradiance(&light, reference, normal);
-        let z = sidak_critical_z(ALPHA, 2 * CASES as usize);
+        let z = sidak_critical_z(ALPHA, COMPARISONS);
         for (index, strategy) in LightSampling::ALL.into_iter().enumerate() {
             let seed = 1000 + index as u64 + (reference.x.to_bits() as u64) * 7;
             let values = estimates(&light, strategy, reference, normal, seed);
@@ -172,14 +174,14 @@ proptest! {
 
 #[test]
 fn the_sidak_correction_is_as_stated() {
-    let z = sidak_critical_z(ALPHA, 2 * CASES as usize);
-    assert!((z - 3.95).abs() < 0.01, "{z}");
+    let z = sidak_critical_z(ALPHA, COMPARISONS);
+    assert!((z - 4.04).abs() < 0.01, "{z}");
 }
 
-/// The hard cases, each at a fixed seed; z for 2 x 5 comparisons.
+/// The hard cases, each at a fixed seed; z for 3 strategies x 5 comparisons.
 #[test]
 fn hard_cases() {
-    let z = sidak_critical_z(ALPHA, 10);
+    let z = sidak_critical_z(ALPHA, LightSampling::ALL.len() * 5);
     for strategy in LightSampling::ALL {
         let unit = facing_down(1.0, 1.0, 1.0);
         // In the light's plane, beside it or inside it: no light, no NaN.

@@ -82,4 +82,73 @@ fn strategy_names_are_the_command_line_names() {
     }
     assert_eq!(LightSampling::Area.name(), "area");
     assert_eq!(LightSampling::SolidAngle.name(), "solid_angle");
+    assert_eq!(LightSampling::Adaptive.name(), "adaptive");
+}
+
+/// `nearest_and_farthest_squared` against the smallest and largest squared
+/// distance over a fine grid of the light, from points over it, beside
+/// it, beyond a corner, on either side of its centre lines and far off.
+#[test]
+fn nearest_and_farthest_points_match_a_search_over_the_light() {
+    let rectangle = Rectangle::new(
+        Vec3A::new(-1.0, 2.0, 0.5),
+        Vec3A::new(2.0, 0.0, 0.0),
+        Vec3A::new(0.0, 0.0, 1.0),
+    );
+    let steps = 200;
+    for reference in [
+        Vec3A::new(0.0, 0.0, 1.0),
+        Vec3A::new(0.3, 1.5, 0.6),
+        Vec3A::new(-0.2, -1.0, 1.4),
+        Vec3A::new(3.0, 0.0, 1.0),
+        Vec3A::new(-4.0, 1.0, -2.0),
+        Vec3A::new(0.5, 1.9, 5.0),
+        Vec3A::new(40.0, -30.0, 20.0),
+    ] {
+        let (mut nearest, mut farthest) = (f32::INFINITY, 0.0f32);
+        for i in 0..=steps {
+            for j in 0..=steps {
+                let (u, v) = (i as f32 / steps as f32, j as f32 / steps as f32);
+                let point = rectangle.corner + u * rectangle.edge_u + v * rectangle.edge_v;
+                let distance_squared = (point - reference).length_squared();
+                nearest = nearest.min(distance_squared);
+                farthest = farthest.max(distance_squared);
+            }
+        }
+        let (near, far) =
+            soft_shadows::light_sampler::nearest_and_farthest_squared(&rectangle, reference);
+        // The grid's spacing (0.01 by 0.005) bounds how far its nearest
+        // point can be from the true one; the farthest is a corner, on it.
+        let spacing = 0.01f32;
+        assert!(
+            near <= nearest * (1.0 + 1e-5) && near.sqrt() >= nearest.sqrt() - spacing,
+            "nearest from {reference:?}: {near} against {nearest}"
+        );
+        assert!(
+            (far / farthest - 1.0).abs() < 1e-5,
+            "farthest from {reference:?}: {far} against {farthest}"
+        );
+    }
+}
+
+/// Adaptive sampling takes solid angle close to a light, where area
+/// sampling's weight varies much across it, and area far from it.
+#[test]
+fn adaptive_sampling_takes_solid_angle_near_a_light_and_area_far_from_it() {
+    let light = unit_light();
+    let adaptive = |reference| {
+        LightSampler::new(&light, LightSampling::Adaptive, reference).expect("in front")
+    };
+    for near in [Vec3A::new(0.0, -0.3, 0.0), Vec3A::new(0.6, -0.05, 0.1)] {
+        assert!(
+            matches!(adaptive(near), LightSampler::SolidAngle(_)),
+            "{near:?}"
+        );
+    }
+    for far in [Vec3A::new(0.0, -3.0, 0.0), Vec3A::new(2.0, -5.0, 1.0)] {
+        assert!(
+            matches!(adaptive(far), LightSampler::Area { .. }),
+            "{far:?}"
+        );
+    }
 }

@@ -30,7 +30,18 @@ fn snapshot(name: &str, scene_file: &str, flags: &[&str]) {
 
 #[test]
 fn soft_shadows_solid_angle() {
-    snapshot("soft_shadows_solid_angle", "soft-shadows.toml", &[]);
+    snapshot(
+        "soft_shadows_solid_angle",
+        "soft-shadows.toml",
+        &["--light-sampling", "solid_angle"],
+    );
+}
+
+/// The default: solid angle near the light, area far from it; under the
+/// near light, where it mixes the two.
+#[test]
+fn soft_shadows_near_adaptive() {
+    snapshot("soft_shadows_near_adaptive", "soft-shadows-near.toml", &[]);
 }
 
 #[test]

@@ -68,7 +68,7 @@ pub struct RenderDescription {
     pub max_depth: Option<u32>,
     /// Seed of the per-pixel random number generators.
     pub seed: Option<u64>,
-    /// Chapter 2: `area` or `solid_angle` (default).
+    /// Chapter 2: `area`, `solid_angle` or `adaptive` (default).
     pub light_sampling: Option<crate::light::LightSampling>,
     /// Chapter 2: shadow rays per visible point and light, a perfect square.
     pub shadow_rays: Option<u32>,
