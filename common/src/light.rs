@@ -4,8 +4,8 @@
 //! light has a radiant intensity (W/sr), a rectangle light a radiance
 //! (W/(m² sr)) emitted from one side.
 
-use crate::math::Vec3A;
-use crate::sampling::warps::RectangleFrame;
+use crate::math::{Vec2, Vec3A};
+use crate::sampling::warps::{RectangleFrame, square_to_rectangle_pdf};
 use crate::shapes::Rectangle;
 
 /// An isotropic point light.
@@ -50,8 +50,25 @@ pub struct RectangleLight {
     /// [`RectangleLight::new`] rather than at every shading point; a light
     /// whose rectangle changes is built anew with `new`.
     pub frame: RectangleFrame,
+    /// What chapter 2 needs of the rectangle at every shading point,
+    /// computed once by [`RectangleLight::new`] like the frame.
+    pub sampling: RectangleSampling,
 }
 // ANCHOR_END: rectangle_light
+
+/// Constants of a rectangle light's sampling that depend on the rectangle
+/// alone (chapter 2): computed once per light rather than at every shading
+/// point that samples it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RectangleSampling {
+    /// `1 / A`, area sampling's density per unit area (the light's
+    /// `square_to_rectangle_pdf`).
+    pub area_pdf: f32,
+    /// `1 / |edge_u|²` and `1 / |edge_v|²`: a point's parameters along the
+    /// edges are its offset's dot products with them, times these. Both
+    /// are infinite for a zero-size light, which is never sampled.
+    pub inverse_edge_lengths_squared: Vec2,
+}
 
 impl RectangleLight {
     /// The light of `rectangle` with the given radiance, normal intensity
@@ -63,6 +80,13 @@ impl RectangleLight {
             normal_intensity,
             area,
             frame: RectangleFrame::new(&rectangle),
+            sampling: RectangleSampling {
+                area_pdf: square_to_rectangle_pdf(&rectangle),
+                inverse_edge_lengths_squared: Vec2::new(
+                    1.0 / rectangle.edge_u.length_squared(),
+                    1.0 / rectangle.edge_v.length_squared(),
+                ),
+            },
         }
     }
 

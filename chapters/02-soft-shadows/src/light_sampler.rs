@@ -30,9 +30,7 @@
 pub use common::light::LightSampling;
 use common::light::RectangleLight;
 use common::math::{Vec2, Vec3A};
-use common::sampling::warps::{
-    RectangleFrame, SphericalRectangle, square_to_rectangle, square_to_rectangle_pdf,
-};
+use common::sampling::warps::{RectangleFrame, SphericalRectangle, square_to_rectangle};
 use common::shapes::Rectangle;
 
 // ANCHOR: adaptive_threshold
@@ -50,15 +48,18 @@ pub const ADAPTIVE_DISTANCE_RATIO: f32 = 2.0;
 
 // ANCHOR: distance_ratio
 /// The squares of the distances from `reference` to the nearest and the
-/// farthest point of `rectangle`: the nearest is the reference's
+/// farthest point of `light`'s rectangle: the nearest is the reference's
 /// projection clamped to the rectangle, the farthest the corner opposite
 /// the quadrant the projection falls in. Area sampling's weight `|z| / d³`
 /// is largest at the one and smallest at the other.
-pub fn nearest_and_farthest_squared(rectangle: &Rectangle, reference: Vec3A) -> (f32, f32) {
+pub fn nearest_and_farthest_squared(light: &RectangleLight, reference: Vec3A) -> (f32, f32) {
+    let rectangle = &light.rectangle;
     let offset = reference - rectangle.corner;
-    // The projection's parameters along the (perpendicular) edges.
-    let u = offset.dot(rectangle.edge_u) / rectangle.edge_u.length_squared();
-    let v = offset.dot(rectangle.edge_v) / rectangle.edge_v.length_squared();
+    // The projection's parameters along the (perpendicular) edges, with
+    // the edges' inverse squared lengths computed once per light.
+    let inverse = light.sampling.inverse_edge_lengths_squared;
+    let u = offset.dot(rectangle.edge_u) * inverse.x;
+    let v = offset.dot(rectangle.edge_v) * inverse.y;
     let nearest = rectangle.edge_u * u.clamp(0.0, 1.0) + rectangle.edge_v * v.clamp(0.0, 1.0);
     let far_u = if u < 0.5 { 1.0 } else { 0.0 };
     let far_v = if v < 0.5 { 1.0 } else { 0.0 };
@@ -115,7 +116,7 @@ impl LightSampler {
             LightSampling::Area => false,
             LightSampling::SolidAngle => true,
             LightSampling::Adaptive => {
-                let (nearest, farthest) = nearest_and_farthest_squared(&rectangle, reference);
+                let (nearest, farthest) = nearest_and_farthest_squared(light, reference);
                 farthest > ADAPTIVE_DISTANCE_RATIO * ADAPTIVE_DISTANCE_RATIO * nearest
             }
         };
@@ -126,7 +127,8 @@ impl LightSampler {
             Some(LightSampler::Area {
                 rectangle,
                 reference,
-                area_pdf: square_to_rectangle_pdf(&rectangle),
+                // 1 / A, computed once per light.
+                area_pdf: light.sampling.area_pdf,
             })
         }
     }

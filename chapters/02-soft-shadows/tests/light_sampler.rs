@@ -95,6 +95,7 @@ fn nearest_and_farthest_points_match_a_search_over_the_light() {
         Vec3A::new(2.0, 0.0, 0.0),
         Vec3A::new(0.0, 0.0, 1.0),
     );
+    let light = RectangleLight::new(rectangle, Vec3A::ONE, Vec3A::splat(2.0), 2.0);
     let steps = 200;
     for reference in [
         Vec3A::new(0.0, 0.0, 1.0),
@@ -116,7 +117,7 @@ fn nearest_and_farthest_points_match_a_search_over_the_light() {
             }
         }
         let (near, far) =
-            soft_shadows::light_sampler::nearest_and_farthest_squared(&rectangle, reference);
+            soft_shadows::light_sampler::nearest_and_farthest_squared(&light, reference);
         // The grid's spacing (0.01 by 0.005) bounds how far its nearest
         // point can be from the true one; the farthest is a corner, on it.
         let spacing = 0.01f32;
