@@ -34,7 +34,14 @@ fn check(
     label: &str,
 ) {
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let (settings, _) = reference_test_settings(&scene.settings);
+    let (mut settings, _) = reference_test_settings(&scene.settings);
+    if let GlossRays::Split { strata_per_axis } = tracer.gloss_rays {
+        // k² rays at every rough hit: a k²-th of the camera samples gives
+        // each pixel as many first-bounce lobe rays as the one-ray test,
+        // and the ray tree below them stays within the same budget, so the
+        // test takes seconds rather than most of a minute.
+        settings.spp /= strata_per_axis * strata_per_axis;
+    }
     let render = whitted::render_with(tracer, scene, &settings, Progress::Quiet);
     let result = check_against_reference(
         name,
