@@ -83,7 +83,7 @@ mod tests {
     use crate::chi_square_budget::{CONSTRAINED_REGION_CASES, assert_fits};
     use common::sampling::PixelRng;
     use common::sampling::warps::test_support::{
-        DirectionCells, SAMPLES, axes, periodic_distance, proptest_config, seed_from, uniform_2d,
+        DirectionCells, SAMPLES, periodic_distance, seed_from, uniform_2d,
     };
     use proptest::prelude::*;
     use std::f32::consts::{FRAC_PI_2, PI};
@@ -93,13 +93,13 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(proptest_config(CONSTRAINED_REGION_CASES, 8))]
+        #![proptest_config(common::proptest_config!(CONSTRAINED_REGION_CASES, 8))]
 
         /// Cells in (polar angle, azimuth): the integrand `pdf · sin α` is
         /// bounded although the pdf is not, so the test sees the crowding
         /// at the pole without having to integrate a singularity.
         #[test]
-        fn samples_follow_the_pdf(axis in axes(), polar_angle_max in polar_angle_maxima()) {
+        fn samples_follow_the_pdf(axis in common::test_axes!(), polar_angle_max in polar_angle_maxima()) {
             let max = polar_angle_max as f64;
             let cells = DirectionCells::new(axis, max, max, 16, 16);
             let mut rng = PixelRng::for_pixel(seed_from(&[axis.x, axis.y, axis.z, polar_angle_max]), 8, 0);
@@ -149,10 +149,10 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(proptest_config(256, 9))]
+        #![proptest_config(common::proptest_config!(256, 9))]
 
         #[test]
-        fn round_trips(axis in axes(), polar_angle_max in polar_angle_maxima(), u in 0.0f32..1.0, v in 0.0f32..1.0) {
+        fn round_trips(axis in common::test_axes!(), polar_angle_max in polar_angle_maxima(), u in 0.0f32..1.0, v in 0.0f32..1.0) {
             let u = Vec2::new(u, v);
             let direction = square_to_constrained_region(u, axis, polar_angle_max);
             let back = constrained_region_to_square(direction, axis, polar_angle_max);

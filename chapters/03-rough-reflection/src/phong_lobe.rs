@@ -91,8 +91,7 @@ mod tests {
     use crate::chi_square_budget::{PHONG_CASES, PHONG_EXTREMES, alpha, assert_fits};
     use common::sampling::PixelRng;
     use common::sampling::warps::test_support::{
-        DirectionCells, SAMPLES, axes, periodic_distance, phong_polar_cut, proptest_config,
-        seed_from, uniform_2d,
+        DirectionCells, SAMPLES, periodic_distance, phong_polar_cut, seed_from, uniform_2d,
     };
     use common::stats::chi_square_test;
     use proptest::prelude::*;
@@ -132,10 +131,10 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(proptest_config(PHONG_CASES, 5))]
+        #![proptest_config(common::proptest_config!(PHONG_CASES, 5))]
 
         #[test]
-        fn samples_follow_the_pdf(axis in axes(), exponent in exponents()) {
+        fn samples_follow_the_pdf(axis in common::test_axes!(), exponent in exponents()) {
             check_lobe(axis, exponent, seed_from(&[axis.x, axis.y, axis.z, exponent]));
         }
     }
@@ -207,10 +206,10 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(proptest_config(256, 7))]
+        #![proptest_config(common::proptest_config!(256, 7))]
 
         #[test]
-        fn round_trips(axis in axes(), exponent in exponents(), u in 0.0f32..1.0, v in 0.0f32..1.0) {
+        fn round_trips(axis in common::test_axes!(), exponent in exponents(), u in 0.0f32..1.0, v in 0.0f32..1.0) {
             let u = Vec2::new(u, v);
             let direction = square_to_phong_lobe(u, axis, exponent);
             prop_assert!((direction.length() - 1.0).abs() < 1e-5);

@@ -37,9 +37,7 @@ pub fn cosine_hemisphere_to_square(direction: Vec3A) -> Vec2 {
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_support::{
-        DirectionCells, SAMPLES, assert_fits, proptest_config, uniform_2d,
-    };
+    use super::super::test_support::{DirectionCells, SAMPLES, assert_fits, uniform_2d};
     use super::*;
     use crate::sampling::PixelRng;
     use proptest::prelude::*;
@@ -66,7 +64,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(proptest_config(256, 4))]
+        #![proptest_config(crate::proptest_config!(256, 4))]
 
         #[test]
         fn round_trips(u in 0.0f32..1.0, v in 0.0f32..1.0) {

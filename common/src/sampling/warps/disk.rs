@@ -78,9 +78,7 @@ pub fn uniform_disk_concentric_to_square(point: Vec2) -> Vec2 {
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_support::{
-        SAMPLES, assert_fits, midpoint_2d, proptest_config, uniform_2d,
-    };
+    use super::super::test_support::{SAMPLES, assert_fits, midpoint_2d, uniform_2d};
     use super::*;
     use crate::sampling::PixelRng;
     use proptest::prelude::*;
@@ -147,7 +145,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(proptest_config(256, 2))]
+        #![proptest_config(crate::proptest_config!(256, 2))]
 
         #[test]
         fn round_trips(u in 0.0f32..1.0, v in 0.0f32..1.0) {

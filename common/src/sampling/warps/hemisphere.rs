@@ -56,7 +56,7 @@ pub fn azimuth_fraction(x: f32, y: f32) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::super::test_support::{
-        DirectionCells, SAMPLES, assert_fits, periodic_distance, proptest_config, uniform_2d,
+        DirectionCells, SAMPLES, assert_fits, periodic_distance, uniform_2d,
     };
     use super::*;
     use crate::sampling::PixelRng;
@@ -84,7 +84,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(proptest_config(256, 3))]
+        #![proptest_config(crate::proptest_config!(256, 3))]
 
         #[test]
         fn round_trips(u in 0.0f32..1.0, v in 0.0f32..1.0) {

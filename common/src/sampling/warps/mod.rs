@@ -21,7 +21,7 @@
 //! Chapter 3's own warps, the normalised Phong lobe and the 2005 project's
 //! constrained region, live in chapter 3's crate
 //! (`chapters/03-rough-reflection/src/`), which tests them with the same
-//! tools ([`test_support`], behind the `test-support` feature).
+//! tools ([`test_support`]).
 //!
 //! Every warp is tested the same way (see each file's tests): a chi-square
 //! goodness-of-fit test of its samples against its pdf, round trips through
@@ -35,7 +35,6 @@ mod rectangle;
 mod shutter;
 mod spherical_rectangle;
 
-#[cfg(any(test, feature = "test-support"))]
 pub mod test_support;
 
 pub use cosine_hemisphere::{

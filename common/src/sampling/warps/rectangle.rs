@@ -41,7 +41,7 @@ pub fn rectangle_to_square(point: Vec3A, rectangle: &Rectangle) -> Vec2 {
 #[cfg(test)]
 mod tests {
     use super::super::test_support::{
-        RECTANGLE_CASES, SAMPLES, assert_fits, midpoint_2d, proptest_config, seed_from, uniform_2d,
+        RECTANGLE_CASES, SAMPLES, assert_fits, midpoint_2d, seed_from, uniform_2d,
     };
     use super::*;
     use crate::math::Frame;
@@ -89,7 +89,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(proptest_config(RECTANGLE_CASES, 1))]
+        #![proptest_config(crate::proptest_config!(RECTANGLE_CASES, 1))]
 
         /// Samples fall uniformly over the rectangle's area: cells in its
         /// (u, v) parameters, one more for samples off the rectangle.

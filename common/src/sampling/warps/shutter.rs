@@ -41,9 +41,7 @@ pub fn shutter_to_interval(time: f32, open: f32, close: f32) -> f32 {
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_support::{
-        SAMPLES, SHUTTER_CASES, assert_fits, proptest_config, seed_from,
-    };
+    use super::super::test_support::{SAMPLES, SHUTTER_CASES, assert_fits, seed_from};
     use super::*;
     use crate::sampling::PixelRng;
     use proptest::prelude::*;
@@ -58,7 +56,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(proptest_config(SHUTTER_CASES, 10))]
+        #![proptest_config(crate::proptest_config!(SHUTTER_CASES, 10))]
 
         /// Cells of equal length over the shutter, and one on each side of
         /// it for stray instants.

@@ -564,7 +564,7 @@ pub fn rectangle_solid_angle(reference: Vec3A, rectangle: &Rectangle) -> f32 {
 mod tests {
     use super::super::test_support::{
         SAMPLES, SPHERICAL_RECTANGLE_CASES, SPHERICAL_RECTANGLE_HARD, alpha, assert_fits,
-        midpoint_2d, proptest_config, seed_from, uniform_2d,
+        midpoint_2d, seed_from, uniform_2d,
     };
     use super::*;
     use crate::math::Frame;
@@ -854,7 +854,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(proptest_config(SPHERICAL_RECTANGLE_CASES, 11))]
+        #![proptest_config(crate::proptest_config!(SPHERICAL_RECTANGLE_CASES, 11))]
 
         #[test]
         fn samples_follow_the_pdf(scene in scenes()) {
@@ -1091,7 +1091,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(proptest_config(512, 13))]
+        #![proptest_config(crate::proptest_config!(512, 13))]
 
         /// Round trips in f64 through the warp and its inverse, and through
         /// f32 points, whose rounding limits how well a point can give

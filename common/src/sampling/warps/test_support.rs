@@ -1,10 +1,14 @@
 //! What the warps' tests share (sampling appendix): the budget of
 //! chi-square tests and its Šidák-corrected significance level, fixed
 //! seeds for `PixelRng` and proptest, numerical integration, and histogram
-//! cells on the sphere around an axis. Public behind the `test-support`
-//! feature so that chapter 3 tests its own warps (the Phong lobe, the
-//! constrained region) with the same tools, at its own budget
-//! ([`assert_fits_at`]).
+//! cells on the sphere around an axis. Public, so that chapter 3 tests its
+//! own warps (the Phong lobe, the constrained region) with the same tools,
+//! at its own budget ([`assert_fits_at`]). The two tools made of proptest
+//! types are macros ([`crate::proptest_config!`], [`crate::test_axes!`]):
+//! they expand in the test that uses them, where proptest is a
+//! dev-dependency, so the renderer's own build never compiles proptest and
+//! `cargo test` never rebuilds `common` with other features than
+//! `cargo run` did.
 //!
 //! The procedure is Mitsuba 3's `ChiSquareTest`: count samples in cells,
 //! integrate the pdf over each cell to get the expected counts, and let
@@ -13,9 +17,6 @@
 use crate::math::{Frame, Vec2, Vec3A};
 use crate::sampling::PixelRng;
 use crate::stats::{ChiSquareResult, chi_square_test, sidak_alpha};
-use proptest::prelude::*;
-use proptest::test_runner::{Config, RngAlgorithm, RngSeed};
-use std::f32::consts::TAU as TAU_F32;
 use std::f64::consts::{PI, TAU};
 
 /// Samples drawn by each chi-square test.
@@ -75,16 +76,20 @@ pub fn assert_fits_at(
 
 /// A proptest configuration with a fixed seed and no failure files, so a
 /// run is the same on every machine and the case count is known exactly;
-/// shrinking is short because every case draws many samples.
-pub fn proptest_config(cases: u32, seed: u64) -> Config {
-    Config {
-        cases,
-        rng_algorithm: RngAlgorithm::ChaCha,
-        rng_seed: RngSeed::Fixed(seed),
-        failure_persistence: None,
-        max_shrink_iters: 16,
-        ..Config::default()
-    }
+/// shrinking is short because every case draws many samples:
+/// `#![proptest_config(common::proptest_config!(cases, seed))]`.
+#[macro_export]
+macro_rules! proptest_config {
+    ($cases:expr, $seed:expr) => {
+        ::proptest::test_runner::Config {
+            cases: $cases,
+            rng_algorithm: ::proptest::test_runner::RngAlgorithm::ChaCha,
+            rng_seed: ::proptest::test_runner::RngSeed::Fixed($seed),
+            failure_persistence: None,
+            max_shrink_iters: 16,
+            ..::proptest::test_runner::Config::default()
+        }
+    };
 }
 
 /// A `PixelRng` seed made from a test case's parameters, so each case has
@@ -104,21 +109,28 @@ pub fn periodic_distance(a: f32, b: f32) -> f32 {
     difference.min(1.0 - difference)
 }
 
-/// Axes anywhere on the sphere, a tenth of them within 10⁻⁷ to 10⁻²
-/// of a pole, where the frame construction changes branch.
-pub fn axes() -> impl Strategy<Value = Vec3A> {
-    prop_oneof![
-        8 => (-1.0f32..1.0, 0.0f32..TAU_F32).prop_map(|(z, phi)| {
-            let r = ((1.0 - z) * (1.0 + z)).sqrt();
-            Vec3A::new(r * phi.cos(), r * phi.sin(), z).normalize()
-        }),
-        1 => (2.0f32..7.0, any::<bool>(), 0.0f32..TAU_F32).prop_map(|(digits, up, phi)| {
-            let r = 10f32.powf(-digits);
-            let z = if up { 1.0 } else { -1.0 };
-            Vec3A::new(r * phi.cos(), r * phi.sin(), z).normalize()
-        }),
-        1 => prop::sample::select(vec![Vec3A::Z, -Vec3A::Z, Vec3A::X, -Vec3A::Y]),
-    ]
+/// A proptest strategy for axes anywhere on the sphere, a tenth of them
+/// within 10⁻⁷ to 10⁻² of a pole, where the frame construction changes
+/// branch: `fn samples_follow_the_pdf(axis in common::test_axes!())`.
+#[macro_export]
+macro_rules! test_axes {
+    () => {{
+        use ::proptest::prelude::*;
+        use $crate::math::Vec3A;
+        use ::std::f32::consts::TAU;
+        prop_oneof![
+            8 => (-1.0f32..1.0, 0.0f32..TAU).prop_map(|(z, phi)| {
+                let r = ((1.0 - z) * (1.0 + z)).sqrt();
+                Vec3A::new(r * phi.cos(), r * phi.sin(), z).normalize()
+            }),
+            1 => (2.0f32..7.0, any::<bool>(), 0.0f32..TAU).prop_map(|(digits, up, phi)| {
+                let r = 10f32.powf(-digits);
+                let z = if up { 1.0 } else { -1.0 };
+                Vec3A::new(r * phi.cos(), r * phi.sin(), z).normalize()
+            }),
+            1 => prop::sample::select(vec![Vec3A::Z, -Vec3A::Z, Vec3A::X, -Vec3A::Y]),
+        ]
+    }};
 }
 
 /// Two uniform numbers in `[0, 1)`.
