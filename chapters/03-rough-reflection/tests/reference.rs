@@ -11,7 +11,7 @@
 //! Regenerate the references with
 //! `DRT_WRITE_REFERENCES=1 cargo test -p rough-reflection --test reference`.
 
-use common::check::{check_against_reference, reference_test_settings};
+use common::check::{assert_matches_reference, reference_test_settings};
 use common::render::Progress;
 use common::scene::Scene;
 use rough_reflection::{GlossRays, RoughReflection};
@@ -43,17 +43,14 @@ fn check(
         settings.spp /= strata_per_axis * strata_per_axis;
     }
     let render = whitted::render_with(tracer, scene, &settings, Progress::Quiet);
-    let result = check_against_reference(
+    assert_matches_reference(
+        manifest,
+        Path::new(env!("CARGO_TARGET_TMPDIR")),
         name,
+        label,
         &render.film,
-        &manifest.join("tests/references"),
-        &Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("reference-failures-{label}")),
         reference,
     );
-    match result {
-        Ok(report) => println!("{label}: {report}"),
-        Err(report) => panic!("{label}: {report}"),
-    }
 }
 
 fn showcase(tracer: &RoughReflection, label: &str) {

@@ -12,7 +12,7 @@
 //! `DRT_WRITE_REFERENCES=1 cargo test -p depth-of-field --test reference`.
 
 use common::camera::{ApertureShape, Lens, ScreenLens, ThinLens};
-use common::check::{check_against_reference, reference_test_settings};
+use common::check::{assert_matches_reference, reference_test_settings};
 use common::render::Progress;
 use common::scene::Scene;
 use depth_of_field::{DepthOfField, LensSamples};
@@ -35,17 +35,14 @@ fn check(
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
     let (settings, _) = reference_test_settings(&scene.settings);
     let render = whitted::render_with(tracer, scene, &settings, Progress::Quiet);
-    let result = check_against_reference(
+    assert_matches_reference(
+        manifest,
+        Path::new(env!("CARGO_TARGET_TMPDIR")),
         name,
+        label,
         &render.film,
-        &manifest.join("tests/references"),
-        &Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("reference-failures-{label}")),
         reference,
     );
-    match result {
-        Ok(report) => println!("{label}: {report}"),
-        Err(report) => panic!("{label}: {report}"),
-    }
 }
 
 fn showcase(tracer: &DepthOfField, label: &str) {

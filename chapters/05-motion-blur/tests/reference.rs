@@ -9,7 +9,9 @@
 
 mod support;
 
-use common::check::{BATCHES, check_against_reference, reference_test_settings, render_in_batches};
+use common::check::{
+    BATCHES, assert_matches_reference, reference_test_settings, render_in_batches,
+};
 use common::render::Progress;
 use motion_blur::{MotionBlur, TimeScheme};
 use std::path::Path;
@@ -29,17 +31,14 @@ fn check(scene_name: &str, reference_name: &str, tracer: &MotionBlur, label: &st
             motion_blur::render(&scene, batch, Progress::Quiet).film
         })
     };
-    let result = check_against_reference(
+    assert_matches_reference(
+        manifest,
+        Path::new(env!("CARGO_TARGET_TMPDIR")),
         reference_name,
+        label,
         &render,
-        &manifest.join("tests/references"),
-        &Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("reference-failures-{label}")),
         reference,
     );
-    match result {
-        Ok(report) => println!("{label}: {report}"),
-        Err(report) => panic!("{label}: {report}"),
-    }
 }
 
 #[test]

@@ -63,6 +63,32 @@ fn read(path: &Path, film_size: (u32, u32)) -> Result<Vec<crate::math::Vec3A>, S
     Ok(pixels)
 }
 
+/// A chapter's reference test, as its `tests/reference.rs` states it:
+/// compares `render` with the reference `name` in the crate's
+/// `tests/references` (`crate_dir` is the test's `CARGO_MANIFEST_DIR`),
+/// writes failure images under `target_tmp` (its `CARGO_TARGET_TMPDIR`) in
+/// `reference-failures-LABEL/`, and prints the report, or panics with it.
+pub fn assert_matches_reference(
+    crate_dir: &Path,
+    target_tmp: &Path,
+    name: &str,
+    label: &str,
+    render: &Film,
+    make_reference: impl FnOnce() -> Film,
+) {
+    let result = check_against_reference(
+        name,
+        render,
+        &crate_dir.join("tests/references"),
+        &target_tmp.join(format!("reference-failures-{label}")),
+        make_reference,
+    );
+    match result {
+        Ok(report) => println!("{label}: {report}"),
+        Err(report) => panic!("{label}: {report}"),
+    }
+}
+
 /// Compares `render` with the reference `NAME` in `references`, writing
 /// diagnostic images to `failures/NAME/` on failure. With
 /// [`WRITE_REFERENCES_VARIABLE`] set, writes `make_reference()` as the new
