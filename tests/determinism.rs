@@ -70,48 +70,30 @@ fn rough_reflection_tracers() -> Vec<RoughReflection> {
     tracers
 }
 
-#[test]
-fn one_and_two_threads_give_identical_bytes_for_every_chapter_and_strategy() {
+/// Every strategy of every chapter that can render the scene in `file`,
+/// with every sampler, on one thread and on two: the same bytes and rays.
+/// One test per scene, so that the test harness runs them side by side.
+fn one_and_two_threads_agree(name: &str, file: &str) {
+    let scene = scene(file);
     for sampler in SamplerKind::ALL {
-        for (name, scene) in [
-            ("whitted", scene("whitted.toml")),
-            ("soft", scene("soft-shadows.toml")),
-            ("rough", scene("rough-reflection.toml")),
-            ("lens", scene("depth-of-field.toml")),
-            ("screen lens", scene("dof-seed-128.toml")),
-            ("motion", scene("motion-soft-shadows.toml")),
-        ] {
-            let settings = RenderSettings {
-                width: 48,
-                height: 36,
-                spp: 4,
-                sampler,
-                seed: 1234,
-                ..scene.settings
-            };
-            let mut renders: Vec<(String, Box<dyn Fn() -> Render + Send + Sync + '_>)> = Vec::new();
-            if scene.required_chapter() <= 1 {
-                renders.push((
-                    "whitted".into(),
-                    Box::new(|| whitted::render(&scene, &settings, Progress::Quiet)),
-                ));
-            }
-            if scene.required_chapter() <= 2 {
-                for tracer in soft_shadow_tracers() {
-                    let label = format!("soft-shadows {tracer:?}");
-                    let (scene, settings) = (&scene, &settings);
-                    renders.push((
-                        label,
-                        Box::new(move || {
-                            whitted::render_with(&tracer, scene, settings, Progress::Quiet)
-                        }),
-                    ));
-                }
-            }
-            // Chapter 3's strategies differ only where a lobe is rough.
-            let rough = scene.required_chapter() == 3;
-            for tracer in rough_reflection_tracers().into_iter().filter(|_| rough) {
-                let label = format!("rough-reflection {tracer:?}");
+        let settings = RenderSettings {
+            width: 48,
+            height: 36,
+            spp: 4,
+            sampler,
+            seed: 1234,
+            ..scene.settings
+        };
+        let mut renders: Vec<(String, Box<dyn Fn() -> Render + Send + Sync + '_>)> = Vec::new();
+        if scene.required_chapter() <= 1 {
+            renders.push((
+                "whitted".into(),
+                Box::new(|| whitted::render(&scene, &settings, Progress::Quiet)),
+            ));
+        }
+        if scene.required_chapter() <= 2 {
+            for tracer in soft_shadow_tracers() {
+                let label = format!("soft-shadows {tracer:?}");
                 let (scene, settings) = (&scene, &settings);
                 renders.push((
                     label,
@@ -119,65 +101,103 @@ fn one_and_two_threads_give_identical_bytes_for_every_chapter_and_strategy() {
                         whitted::render_with(&tracer, scene, settings, Progress::Quiet)
                     }),
                 ));
-            }
-            // Chapter 4's differ only through a lens: from the sampler, and
-            // the fixed pattern of 4 positions per pixel.
-            let lens = scene.required_chapter() == 4;
-            for lens_samples in [
-                LensSamples::Sampler,
-                LensSamples::Pattern { strata_per_axis: 2 },
-            ]
-            .into_iter()
-            .filter(|_| lens)
-            {
-                let tracer = DepthOfField {
-                    lens_samples,
-                    ..DepthOfField::default()
-                };
-                let label = format!("depth-of-field {lens_samples:?}");
-                let (scene, settings) = (&scene, &settings);
-                renders.push((
-                    label,
-                    Box::new(move || {
-                        whitted::render_with(&tracer, scene, settings, Progress::Quiet)
-                    }),
-                ));
-            }
-            // Chapter 5's differ only where something moves: each time
-            // scheme, and one instant per pixel.
-            let moving = scene.required_chapter() == 5;
-            for (time_scheme, time_samples) in [
-                (TimeScheme::Decorrelated, None),
-                (TimeScheme::SharedPattern, None),
-                (TimeScheme::Decorrelated, Some(1)),
-            ]
-            .into_iter()
-            .filter(|_| moving)
-            {
-                let tracer = MotionBlur {
-                    time_scheme,
-                    time_samples,
-                    ..MotionBlur::default()
-                };
-                let label = format!("motion-blur {time_scheme:?} {time_samples:?}");
-                let (scene, settings) = (&scene, &settings);
-                renders.push((
-                    label,
-                    Box::new(move || {
-                        motion_blur::render_with(&tracer, scene, settings, Progress::Quiet)
-                    }),
-                ));
-            }
-            for (label, render) in &renders {
-                let one = on_threads(1, render);
-                let two = on_threads(2, render);
-                assert!(
-                    exr_bytes(&one) == exr_bytes(&two) && one.rays == two.rays,
-                    "{name} with {label}, {sampler}: 1 and 2 threads differ"
-                );
             }
         }
+        // Chapter 3's strategies differ only where a lobe is rough.
+        let rough = scene.required_chapter() == 3;
+        for tracer in rough_reflection_tracers().into_iter().filter(|_| rough) {
+            let label = format!("rough-reflection {tracer:?}");
+            let (scene, settings) = (&scene, &settings);
+            renders.push((
+                label,
+                Box::new(move || whitted::render_with(&tracer, scene, settings, Progress::Quiet)),
+            ));
+        }
+        // Chapter 4's differ only through a lens: from the sampler, and
+        // the fixed pattern of 4 positions per pixel.
+        let lens = scene.required_chapter() == 4;
+        for lens_samples in [
+            LensSamples::Sampler,
+            LensSamples::Pattern { strata_per_axis: 2 },
+        ]
+        .into_iter()
+        .filter(|_| lens)
+        {
+            let tracer = DepthOfField {
+                lens_samples,
+                ..DepthOfField::default()
+            };
+            let label = format!("depth-of-field {lens_samples:?}");
+            let (scene, settings) = (&scene, &settings);
+            renders.push((
+                label,
+                Box::new(move || whitted::render_with(&tracer, scene, settings, Progress::Quiet)),
+            ));
+        }
+        // Chapter 5's differ only where something moves: each time
+        // scheme, and one instant per pixel.
+        let moving = scene.required_chapter() == 5;
+        for (time_scheme, time_samples) in [
+            (TimeScheme::Decorrelated, None),
+            (TimeScheme::SharedPattern, None),
+            (TimeScheme::Decorrelated, Some(1)),
+        ]
+        .into_iter()
+        .filter(|_| moving)
+        {
+            let tracer = MotionBlur {
+                time_scheme,
+                time_samples,
+                ..MotionBlur::default()
+            };
+            let label = format!("motion-blur {time_scheme:?} {time_samples:?}");
+            let (scene, settings) = (&scene, &settings);
+            renders.push((
+                label,
+                Box::new(move || {
+                    motion_blur::render_with(&tracer, scene, settings, Progress::Quiet)
+                }),
+            ));
+        }
+        for (label, render) in &renders {
+            let one = on_threads(1, render);
+            let two = on_threads(2, render);
+            assert!(
+                exr_bytes(&one) == exr_bytes(&two) && one.rays == two.rays,
+                "{name} with {label}, {sampler}: 1 and 2 threads differ"
+            );
+        }
     }
+}
+
+#[test]
+fn one_and_two_threads_give_identical_bytes_for_whitted() {
+    one_and_two_threads_agree("whitted", "whitted.toml");
+}
+
+#[test]
+fn one_and_two_threads_give_identical_bytes_for_soft_shadows() {
+    one_and_two_threads_agree("soft", "soft-shadows.toml");
+}
+
+#[test]
+fn one_and_two_threads_give_identical_bytes_for_rough_reflection() {
+    one_and_two_threads_agree("rough", "rough-reflection.toml");
+}
+
+#[test]
+fn one_and_two_threads_give_identical_bytes_for_the_thin_lens() {
+    one_and_two_threads_agree("lens", "depth-of-field.toml");
+}
+
+#[test]
+fn one_and_two_threads_give_identical_bytes_for_the_screen_lens() {
+    one_and_two_threads_agree("screen lens", "dof-seed-128.toml");
+}
+
+#[test]
+fn one_and_two_threads_give_identical_bytes_for_motion_blur() {
+    one_and_two_threads_agree("motion", "motion-soft-shadows.toml");
 }
 
 #[test]
