@@ -166,6 +166,21 @@ mod tests {
     }
 
     #[test]
+    fn the_shutters_instants_span_its_interval() {
+        // The shutter's map is the warp's, from open at u = 0 to close as
+        // u tends to 1, linearly between (a constant instant would freeze
+        // every moving shape).
+        let shutter = Shutter {
+            open: 0.25,
+            close: 2.25,
+        };
+        assert_eq!(shutter.time(0.0), 0.25);
+        assert_eq!(shutter.time(0.5), 1.25);
+        assert!((shutter.time(0.999_999) - 2.25).abs() < 1e-5);
+        assert_eq!(Shutter::default().time(0.5), 0.5);
+    }
+
+    #[test]
     fn a_moving_sphere_is_hit_where_it_is_at_the_rays_time() {
         let moving = Moving {
             shape: AnyShape::Sphere(Sphere::new(Vec3A::ZERO, 1.0)),
@@ -184,6 +199,10 @@ mod tests {
                 < 1e-5
         );
         assert!((geometry.normal - Vec3A::Z).abs().max_element() < 1e-5);
+        // The point's error bound covers the moves' roundings and no more:
+        // a few ulps of coordinates below 10, not a bound so loose that
+        // the spawned rays would start far off the surface.
+        assert!(geometry.error.max_element() < 1e-5, "{:?}", geometry.error);
         // The same ray at time 0 passes one unit beside the sphere's edge.
         let early = Ray {
             time: 0.0,

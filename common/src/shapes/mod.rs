@@ -114,3 +114,33 @@ pub(crate) mod test_support {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A shadow ray leaves on the side of its target: the offset follows
+    /// the direction from the surface point to the target (not from the
+    /// world's origin, which agrees only for a point at the origin), and
+    /// the ray aims at the target from where it starts.
+    #[test]
+    fn a_ray_towards_a_target_leaves_on_the_targets_side() {
+        let geometry = SurfaceGeometry {
+            point: Vec3A::new(0.0, 10.0, 0.0),
+            error: Vec3A::splat(1e-5),
+            normal: Vec3A::Y,
+        };
+        for target in [Vec3A::new(1.0, 5.0, 0.0), Vec3A::new(-1.0, 14.0, 2.0)] {
+            let (ray, distance) = geometry.spawn_ray_to(target, 0.0);
+            let side = (target - geometry.point).dot(geometry.normal).signum();
+            assert!(
+                (ray.origin - geometry.point).dot(geometry.normal) * side > 0.0,
+                "{ray:?}"
+            );
+            assert!(
+                (ray.at(distance) - target).abs().max_element() < 1e-5,
+                "{ray:?}"
+            );
+        }
+    }
+}
