@@ -73,6 +73,40 @@ fn every_bounce_re_enters_through_the_outermost_tracer() {
     assert_eq!(radiance, Vec3A::ZERO);
 }
 
+/// A later chapter's tracer that replaces no step at all: every step is
+/// the trait's default, which forwards to the previous tracer.
+struct ReplacesNothing;
+
+impl Tracer for ReplacesNothing {
+    type Previous = Whitted;
+
+    fn previous(&self) -> &Whitted {
+        &Whitted
+    }
+}
+
+/// The trait's default steps forward to the previous chapter's: a tracer
+/// that replaces none of them renders a scene with every kind of step
+/// (camera rays, point lights, mirrors and glass) exactly as Whitted's
+/// does, ray counts included. (A default `reflected` that returned black,
+/// a mutant cargo-mutants found, passed every other test of chapter 1,
+/// whose own tracers all replace that step.)
+#[test]
+fn a_tracer_that_replaces_no_step_renders_as_the_previous_one() {
+    let scene = scene_from(NESTED_GLASS);
+    let settings = RenderSettings {
+        width: 12,
+        height: 9,
+        spp: 4,
+        ..scene.settings
+    };
+    let forwarded = whitted::render_with(&ReplacesNothing, &scene, &settings, Progress::Quiet);
+    let whitted = whitted::render(&scene, &settings, Progress::Quiet);
+    assert!(forwarded.film.pixels == whitted.film.pixels);
+    assert_eq!(forwarded.rays, whitted.rays);
+    assert!(whitted.rays.reflection > 0 && whitted.rays.refraction > 0);
+}
+
 /// Glass spheres nested in glass spheres inside a mirror sphere: every
 /// glass hit spawns two rays, so Whitted's tree has about 2^depth of them.
 const NESTED_GLASS: &str = r#"

@@ -127,6 +127,30 @@ mod tests {
     }
 
     #[test]
+    fn the_seeds_weight_is_cos_to_the_n() {
+        // The 2005 project weighs each direction by cos^n of its angle to
+        // the axis (one on the axis itself), which its sum then
+        // normalises; a weight off by a constant factor would pass every
+        // render (the factor cancels) and mislead any other use of it.
+        let axis = Vec3A::new(0.0, 0.6, 0.8);
+        for exponent in [1.0, 3.0, 40.0] {
+            for u in [
+                Vec2::new(0.1, 0.2),
+                Vec2::new(0.6, 0.3),
+                Vec2::new(0.9, 0.05),
+            ] {
+                let sample = GlossEstimator::Seed.sample(u, axis, exponent);
+                let expected = libm::powf(sample.direction.dot(axis), exponent);
+                assert!(
+                    (sample.weight - expected).abs() <= 1e-4 * expected.max(1e-3),
+                    "n = {exponent}, u = {u}: {} vs {expected}",
+                    sample.weight
+                );
+            }
+        }
+    }
+
+    #[test]
     fn weights_stay_finite_for_every_exponent() {
         for exponent in [0.0, 1.0, 1e4, 1e7] {
             for estimator in GlossEstimator::ALL {

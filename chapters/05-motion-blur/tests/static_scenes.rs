@@ -1,6 +1,7 @@
 //! A scene without motion renders byte for byte as in chapter 4: the
 //! chapter draws no time dimension for it, and a shape whose velocity is
-//! zero is built as a static shape.
+//! zero is built as a static shape. Chapter 5 keeps the chapter-4 tracer
+//! it is given, with its own lens.
 
 mod support;
 
@@ -55,4 +56,37 @@ fn zero_velocity_is_byte_identical_to_no_velocity() {
     let b = render(&MotionBlur::default(), &without, &settings).pixels;
     assert!(a == b);
     assert!(a == chapter_4(&without, &settings));
+}
+
+#[test]
+fn a_still_scene_keeps_the_given_chapter_4_tracers_lens() {
+    // A chapter-4 tracer with a lens the scene does not have: chapter 5
+    // must render with it, not with a default chapter-4 tracer (a
+    // `previous()` that built a fresh one, a mutant cargo-mutants found,
+    // renders the pinhole image).
+    let (scene, _) = scene_file("whitted.toml");
+    assert!(scene.moving.is_empty() && scene.camera.lens.is_none());
+    let settings = RenderSettings {
+        width: 24,
+        height: 18,
+        ..snapshot_settings(&scene.settings)
+    };
+    let with_a_lens = depth_of_field::DepthOfField {
+        lens_override: depth_of_field::LensOverride {
+            aperture_radius: Some(0.2),
+            ..depth_of_field::LensOverride::default()
+        },
+        ..depth_of_field::DepthOfField::default()
+    };
+    let tracer = MotionBlur {
+        depth_of_field: with_a_lens.clone(),
+        ..MotionBlur::default()
+    };
+    let pixels = render(&tracer, &scene, &settings).pixels;
+    let chapter_4_with_a_lens =
+        whitted::render_with(&with_a_lens, &scene, &settings, Progress::Quiet)
+            .film
+            .pixels;
+    assert!(pixels == chapter_4_with_a_lens);
+    assert!(pixels != chapter_4(&scene, &settings));
 }
