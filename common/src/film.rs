@@ -99,6 +99,23 @@ mod tests {
     use super::*;
     use approx::assert_relative_eq;
 
+    /// The check the chapters' "no NaN or inf pixel" tests rest on: true
+    /// for a finite image, false once any channel of any pixel is not.
+    #[test]
+    fn a_film_is_finite_until_one_channel_is_not() {
+        let mut film = Film {
+            width: 2,
+            height: 1,
+            pixels: vec![Vec3A::new(0.5, 1e30, 0.0), Vec3A::ZERO],
+            variance: vec![Vec3A::ZERO; 2],
+        };
+        assert!(film.is_finite());
+        film.pixels[1].y = f32::NAN;
+        assert!(!film.is_finite());
+        film.pixels[1].y = f32::INFINITY;
+        assert!(!film.is_finite());
+    }
+
     #[test]
     fn mean_and_variance_of_the_mean() {
         let mut pixel = PixelAccumulator::default();
