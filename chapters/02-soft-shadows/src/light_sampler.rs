@@ -37,12 +37,13 @@ use common::shapes::Rectangle;
 /// Adaptive light sampling samples by solid angle where the light's
 /// farthest point is more than this many times as far as its nearest, so
 /// that area sampling's weight would vary by more than this ratio cubed
-/// (8) across the light. Chosen by measuring the efficiency
+/// (8) across the light. Chosen by comparing the efficiency
 /// `1 / (MSE · time)` of ratios from 1.1 to 5 on chapter 2's three scenes
-/// (the book's "Area or solid angle" page): at 2 it is within 6% of the
-/// better of pure area and pure solid-angle sampling on each; at 1.5 the
-/// 4 m light at 4 m loses a third (solid angle where it does not pay), at
-/// 2.5 and above the near light loses a quarter (area where it does not).
+/// (the book's "Area or solid angle" page): below 2 the far lights take
+/// solid angle where it does not pay, above it the near light takes area
+/// where it does not. That sweep was a one-off; the chapter-2 report's row
+/// "adaptive (default)", beside the pure strategies' rows, shows on every
+/// run where 2 lands.
 pub const ADAPTIVE_DISTANCE_RATIO: f32 = 2.0;
 // ANCHOR_END: adaptive_threshold
 
