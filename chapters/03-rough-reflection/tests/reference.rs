@@ -11,8 +11,11 @@
 //! Regenerate the references with
 //! `DRT_WRITE_REFERENCES=1 cargo test -p rough-reflection --test reference`.
 
-use common::check::{assert_matches_reference, reference_test_settings};
+use common::check::{
+    BATCHES, assert_matches_reference, reference_test_settings, render_in_batches,
+};
 use common::render::Progress;
+use common::render::RenderSettings;
 use common::scene::Scene;
 use rough_reflection::{GlossRays, RoughReflection};
 use std::path::Path;
@@ -30,11 +33,11 @@ fn check(
     name: &str,
     scene: &Scene,
     tracer: &RoughReflection,
-    reference: impl FnOnce() -> common::film::Film,
+    reference: impl FnMut(&RenderSettings) -> common::film::Film,
     label: &str,
 ) {
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let (mut settings, _) = reference_test_settings(&scene.settings);
+    let (mut settings, reference_settings) = reference_test_settings(&scene.settings);
     if let GlossRays::Split { strata_per_axis } = tracer.gloss_rays {
         // k² rays at every rough hit: a k²-th of the camera samples gives
         // each pixel as many first-bounce lobe rays as the one-ray test,
@@ -42,21 +45,26 @@ fn check(
         // test takes seconds rather than most of a minute.
         settings.spp /= strata_per_axis * strata_per_axis;
     }
-    let render = whitted::render_with(tracer, scene, &settings, Progress::Quiet);
+    // Both in batches, so that their variances are honest for the
+    // stratified sampler and the fixed patterns alike (common::check).
+    let render = render_in_batches(&settings, BATCHES, |batch| {
+        whitted::render_with(tracer, scene, batch, Progress::Quiet).film
+    });
+    let reference = || render_in_batches(&reference_settings, BATCHES, reference);
     assert_matches_reference(
         manifest,
         Path::new(env!("CARGO_TARGET_TMPDIR")),
         name,
         label,
-        &render.film,
+        &render,
         reference,
     );
 }
 
 fn showcase(tracer: &RoughReflection, label: &str) {
     let (scene, _) = scene_file("rough-reflection.toml");
-    let (_, reference_settings) = reference_test_settings(&scene.settings);
-    let reference = || rough_reflection::render(&scene, &reference_settings, Progress::Quiet).film;
+    let reference =
+        |batch: &RenderSettings| rough_reflection::render(&scene, batch, Progress::Quiet).film;
     check("rough-reflection", &scene, tracer, reference, label);
 }
 
@@ -93,8 +101,7 @@ fn sharp_lobes_converge_to_chapter_1s_mirror_and_glass() {
     let rough = Scene::parse(&rough_text, Path::new("whitted-rough.toml"))
         .unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(rough.required_chapter(), 3, "the lobes must be rough");
-    let (_, reference_settings) = reference_test_settings(&perfect.settings);
-    let reference = || whitted::render(&perfect, &reference_settings, Progress::Quiet).film;
+    let reference = |batch: &RenderSettings| whitted::render(&perfect, batch, Progress::Quiet).film;
     check(
         "whitted-sharp-limit",
         &rough,
