@@ -11,9 +11,7 @@
 //! Regenerate the references with
 //! `DRT_WRITE_REFERENCES=1 cargo test -p rough-reflection --test reference`.
 
-use common::check::{
-    BATCHES, assert_matches_reference, reference_test_settings, render_in_batches,
-};
+use common::check::{assert_batches_match_reference, reference_test_settings};
 use common::render::Progress;
 use common::render::RenderSettings;
 use common::scene::Scene;
@@ -36,7 +34,6 @@ fn check(
     reference: impl FnMut(&RenderSettings) -> common::film::Film,
     label: &str,
 ) {
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
     let (mut settings, reference_settings) = reference_test_settings(&scene.settings);
     if let GlossRays::Split { strata_per_axis } = tracer.gloss_rays {
         // k² rays at every rough hit: a k²-th of the camera samples gives
@@ -45,18 +42,13 @@ fn check(
         // test takes seconds rather than most of a minute.
         settings.spp /= strata_per_axis * strata_per_axis;
     }
-    // Both in batches, so that their variances are honest for the
-    // stratified sampler and the fixed patterns alike (common::check).
-    let render = render_in_batches(&settings, BATCHES, |batch| {
-        whitted::render_with(tracer, scene, batch, Progress::Quiet).film
-    });
-    let reference = || render_in_batches(&reference_settings, BATCHES, reference);
-    assert_matches_reference(
-        manifest,
+    assert_batches_match_reference(
+        Path::new(env!("CARGO_MANIFEST_DIR")),
         Path::new(env!("CARGO_TARGET_TMPDIR")),
         name,
         label,
-        &render,
+        (&settings, &reference_settings),
+        |batch| whitted::render_with(tracer, scene, batch, Progress::Quiet).film,
         reference,
     );
 }

@@ -13,7 +13,8 @@
 
 use common::camera::{ApertureShape, Lens, ScreenLens, ThinLens};
 use common::check::{
-    BATCHES, assert_matches_reference, reference_test_settings, render_in_batches,
+    BATCHES, assert_batches_match_reference, assert_matches_reference, reference_test_settings,
+    render_in_batches,
 };
 use common::render::Progress;
 use common::render::RenderSettings;
@@ -35,20 +36,14 @@ fn check(
     reference: impl FnMut(&RenderSettings) -> common::film::Film,
     label: &str,
 ) {
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
     let (settings, reference_settings) = reference_test_settings(&scene.settings);
-    // Both in batches, so that their variances are honest for the
-    // stratified sampler and the fixed patterns alike (common::check).
-    let render = render_in_batches(&settings, BATCHES, |batch| {
-        whitted::render_with(tracer, scene, batch, Progress::Quiet).film
-    });
-    let reference = || render_in_batches(&reference_settings, BATCHES, reference);
-    assert_matches_reference(
-        manifest,
+    assert_batches_match_reference(
+        Path::new(env!("CARGO_MANIFEST_DIR")),
         Path::new(env!("CARGO_TARGET_TMPDIR")),
         name,
         label,
-        &render,
+        (&settings, &reference_settings),
+        |batch| whitted::render_with(tracer, scene, batch, Progress::Quiet).film,
         reference,
     );
 }
@@ -72,8 +67,9 @@ fn lens_points_from_the_sampler_match_the_reference() {
 /// batch pairs each lens position with one film stratum, the same in every
 /// pixel, and its image moves away from the thin lens's (mean relative
 /// error 0.030 and trimmed mean z² 7.7 in 16 batches at the time of
-/// writing, against 0.013 at once), so the fixed pattern's image depends
-/// on spp. That is a limit of the 2005 scheme this test does not settle.
+/// writing, against 0.013 at once: pass this test's tracer to
+/// `assert_batches_match_reference` to see it), so the fixed pattern's
+/// image depends on spp. That is a limit of the 2005 scheme this test does not settle.
 #[test]
 fn sixteen_fixed_lens_positions_roughly_match_the_reference() {
     let tracer = DepthOfField {

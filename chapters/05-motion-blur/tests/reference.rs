@@ -9,9 +9,7 @@
 
 mod support;
 
-use common::check::{
-    BATCHES, assert_matches_reference, reference_test_settings, render_in_batches,
-};
+use common::check::{assert_batches_match_reference, reference_test_settings};
 use common::render::Progress;
 use motion_blur::{MotionBlur, TimeScheme};
 use std::path::Path;
@@ -19,25 +17,15 @@ use support::scene_file;
 
 fn check(scene_name: &str, reference_name: &str, tracer: &MotionBlur, label: &str) {
     let (scene, _) = scene_file(scene_name);
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
     let (settings, reference_settings) = reference_test_settings(&scene.settings);
-    // Both in batches, so that their variances are honest for the
-    // stratified sampler and the shared pattern alike.
-    let render = render_in_batches(&settings, BATCHES, |batch| {
-        motion_blur::render_with(tracer, &scene, batch, Progress::Quiet).film
-    });
-    let reference = || {
-        render_in_batches(&reference_settings, BATCHES, |batch| {
-            motion_blur::render(&scene, batch, Progress::Quiet).film
-        })
-    };
-    assert_matches_reference(
-        manifest,
+    assert_batches_match_reference(
+        Path::new(env!("CARGO_MANIFEST_DIR")),
         Path::new(env!("CARGO_TARGET_TMPDIR")),
         reference_name,
         label,
-        &render,
-        reference,
+        (&settings, &reference_settings),
+        |batch| motion_blur::render_with(tracer, &scene, batch, Progress::Quiet).film,
+        |batch| motion_blur::render(&scene, batch, Progress::Quiet).film,
     );
 }
 

@@ -26,8 +26,8 @@ pub use chapter_binary::{parse_flags, run_tiny_render};
 pub use random_spheres::{random_spheres, rays_into_cube};
 pub use reference::{
     MAX_MEAN_RELATIVE_ERROR, MAX_MEAN_Z_SQUARED, MEAN_Z_SIGMAS, MIN_Z_PASS_RATE,
-    WRITE_REFERENCES_VARIABLE, Z_THRESHOLD, assert_matches_reference, check_against_reference,
-    max_mean_z,
+    WRITE_REFERENCES_VARIABLE, Z_THRESHOLD, assert_batches_match_reference,
+    assert_matches_reference, check_against_reference, max_mean_z,
 };
 pub use settings::{reference_test_settings, snapshot_settings};
 pub use snapshot::{check_snapshot, snapshot_text};

@@ -14,8 +14,10 @@
 //! Run a chapter's reference test with the environment variable
 //! [`WRITE_REFERENCES_VARIABLE`] set to `1` to (re)generate its references.
 
+use super::batch_means::{BATCHES, render_in_batches};
 use crate::film::Film;
 use crate::image_io::{read_linear_image, write_linear_image};
+use crate::render::RenderSettings;
 use crate::stats::{false_colour_difference, image_metrics, z_test};
 use std::path::Path;
 
@@ -87,6 +89,26 @@ pub fn assert_matches_reference(
         Ok(report) => println!("{label}: {report}"),
         Err(report) => panic!("{label}: {report}"),
     }
+}
+
+/// [`assert_matches_reference`] for images made in [`BATCHES`] independently
+/// seeded batches, render and reference alike, so that both variances are
+/// honest for any sampler ([`render_in_batches`]): `render_batch` renders
+/// one batch of the test's `settings`, `reference_batch` one batch of the
+/// reference's (only called when the references are being written).
+pub fn assert_batches_match_reference(
+    crate_dir: &Path,
+    target_tmp: &Path,
+    name: &str,
+    label: &str,
+    (settings, reference_settings): (&RenderSettings, &RenderSettings),
+    render_batch: impl FnMut(&RenderSettings) -> Film,
+    reference_batch: impl FnMut(&RenderSettings) -> Film,
+) {
+    let render = render_in_batches(settings, BATCHES, render_batch);
+    assert_matches_reference(crate_dir, target_tmp, name, label, &render, || {
+        render_in_batches(reference_settings, BATCHES, reference_batch)
+    });
 }
 
 /// Compares `render` with the reference `NAME` in `references`, writing
