@@ -5,6 +5,7 @@ use crate::math::Vec3A;
 use std::fs;
 use std::io::{BufWriter, Cursor, Seek, Write};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 /// The output formats, chosen by file extension.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,6 +35,10 @@ impl ImageFormat {
     }
 }
 
+/// Numbers the temporary files of one process, so that two threads writing
+/// the same path at once (two tests in one binary, say) each fill their own.
+static NEXT_TEMPORARY: AtomicU64 = AtomicU64::new(0);
+
 /// Writes `path` through `write`, which fills a temporary file in the same
 /// folder that is then renamed over `path`, so `path` holds either its old
 /// contents or all of the new ones.
@@ -46,9 +51,12 @@ fn write_atomically_with(
         .ok_or_else(|| format!("{} is not a file name", path.display()))?;
     let mut temporary_name = std::ffi::OsString::from(".");
     temporary_name.push(name);
-    temporary_name.push(format!(".{}.tmp", std::process::id()));
+    let number = NEXT_TEMPORARY.fetch_add(1, Ordering::Relaxed);
+    temporary_name.push(format!(".{}.{number}.tmp", std::process::id()));
     let temporary: PathBuf = path.with_file_name(temporary_name);
-    let written = fs::File::create(&temporary)
+    // `create_new`: a name this process has not used, in a folder another
+    // process may share, is still refused rather than overwritten.
+    let written = fs::File::create_new(&temporary)
         .map_err(|e| e.to_string())
         .and_then(|file| {
             let mut writer = BufWriter::new(file);
@@ -220,6 +228,34 @@ pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn threads_writing_one_path_at_once_each_succeed() {
+        // Two tests of one binary once wrote the same failure image at the
+        // same time: with one temporary name per process, one thread's
+        // rename took the other's file, which then failed to rename.
+        let dir = std::env::temp_dir().join(format!("drt-atomic-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("shared.png");
+        std::thread::scope(|scope| {
+            for thread in 0..4u8 {
+                let path = &path;
+                scope.spawn(move || {
+                    for _ in 0..200 {
+                        write_atomically(path, &[thread; 64]).unwrap();
+                    }
+                });
+            }
+        });
+        let bytes = fs::read(&path).unwrap();
+        assert!(bytes.len() == 64 && bytes.iter().all(|&b| b == bytes[0]));
+        assert_eq!(
+            fs::read_dir(&dir).unwrap().count(),
+            1,
+            "a temporary was left behind"
+        );
+        fs::remove_dir_all(&dir).unwrap();
+    }
 
     #[test]
     fn exr_round_trips_exactly_and_png_to_8_bits() {
