@@ -9,7 +9,7 @@
 //! mean of `L cos θ / p_ω`, the irradiance, is compared with the view-factor
 //! closed form of a rectangle parallel to the receiving surface, for both
 //! strategies. The statistical version over random lights is
-//! `tests/irradiance.rs`; this one is the first thing to run after
+//! `tests/checks/irradiance.rs`; this one is the first thing to run after
 //! rewriting the sampler.
 
 use approx::assert_relative_eq;

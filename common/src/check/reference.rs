@@ -65,7 +65,7 @@ fn read(path: &Path, film_size: (u32, u32)) -> Result<Vec<crate::math::Vec3A>, S
     Ok(pixels)
 }
 
-/// A chapter's reference test, as its `tests/reference.rs` states it:
+/// A chapter's reference test, as its `tests/checks/reference.rs` states it:
 /// compares `render` with the reference `name` in the crate's
 /// `tests/references` (`crate_dir` is the test's `CARGO_MANIFEST_DIR`),
 /// writes failure images under `target_tmp` (its `CARGO_TARGET_TMPDIR`) in

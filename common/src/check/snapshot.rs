@@ -214,9 +214,10 @@ pub fn check_snapshot(
 /// Asserts that a render matches its stored snapshot, in a chapter's
 /// integration test: `assert_render_snapshot!(name, header, &film)`.
 ///
-/// The snapshot is `tests/snapshots/CRATE__NAME.snap` (insta's own file
-/// name for `name`) holding `header` and [`snapshot_text`], beside
-/// `tests/snapshots/NAME.png`. On a change it first prints the summary of
+/// The snapshot is `tests/snapshots/NAME.snap` holding `header` and
+/// [`snapshot_text`], beside `tests/snapshots/NAME.png`, wherever in the
+/// crate's tests the macro is invoked (insta would otherwise file it beside
+/// the invoking file, under its module's name). On a change it first prints the summary of
 /// [`check_snapshot`], whose images go to
 /// `target/tmp/snapshot-failures/NAME/`, then fails through
 /// `insta::assert_snapshot!` (so the caller needs insta as a
@@ -229,17 +230,19 @@ macro_rules! assert_render_snapshot {
         let (name, film): (&str, &$crate::film::Film) = ($name, $film);
         let text = format!("{}\n{}", $header, $crate::check::snapshot_text(film));
         let snapshots = ::std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots");
-        let insta_file = format!("{}__{name}.snap", module_path!().replace("::", "__"));
         if let Err(summary) = $crate::check::check_snapshot(
             &text,
             film,
-            &snapshots.join(insta_file),
+            &snapshots.join(format!("{name}.snap")),
             &snapshots.join(format!("{name}.png")),
             &::std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("snapshot-failures"),
         ) {
             eprintln!("{summary}");
         }
-        ::insta::assert_snapshot!(name, text);
+        let mut settings = ::insta::Settings::clone_current();
+        settings.set_snapshot_path(&snapshots);
+        settings.set_prepend_module_to_snapshot(false);
+        settings.bind(|| ::insta::assert_snapshot!(name, text));
     }};
 }
 

@@ -1,0 +1,1151 @@
+//! Bad input must fail cleanly: the real `whitted` binary is run on broken
+//! scene files and command lines, and each run must exit with status 1 (2
+//! for clap's usage errors, never 101, a panic), print a message naming the
+//! file, the place and what was expected, and leave no file behind.
+//!
+//! Each row of [`ROWS`] is one run. Its scene is written, with any extra
+//! files, to a fresh folder under the system's temporary folder, named
+//! after the row; in `args` and `stderr`, `SCENE` stands for the scene's
+//! path and `DIR` for that folder.
+
+use crate::harness::{Content, DEFAULT, Row, run_rows};
+
+const ROWS: &[Row] = &[
+    // --- The harness itself: a good scene renders and writes the image.
+    Row {
+        name: "valid_png",
+        code: 0,
+        writes: Some("out.png"),
+        ..DEFAULT
+    },
+    Row {
+        name: "valid_exr",
+        args: &[
+            "SCENE",
+            "-o",
+            "DIR/out.exr",
+            "--width",
+            "8",
+            "--height",
+            "6",
+            "--spp",
+            "4",
+        ],
+        code: 0,
+        stderr: &["8x6 at 4 spp", "wrote DIR/out.exr"],
+        writes: Some("out.exr"),
+        ..DEFAULT
+    },
+    Row {
+        name: "valid_image_texture",
+        scene: Some(concat!(
+            "[textures.grid]\nimage = { path = \"grid.png\" }\n\
+             [materials.m]\nalbedo_texture = \"grid\"\n\
+             [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"m\"\n",
+            camera!()
+        )),
+        files: &[("grid.png", Content::GridPng)],
+        code: 0,
+        writes: Some("out.png"),
+        ..DEFAULT
+    },
+    // --- A scene that needs a later chapter: refused, naming the chapter.
+    Row {
+        name: "rectangle_light_needs_chapter_2",
+        scene: Some(concat!(
+            valid!(),
+            "[[rectangle_lights]]\ncorner = [-1, 4, -1]\nedge_u = [2, 0, 0]\n\
+             edge_v = [0, 0, 2]\nradiance = 5\n"
+        )),
+        stderr: &[
+            "SCENE: the scene has rectangle lights",
+            "chapter 2",
+            "cargo run --release -p soft-shadows",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_needs_chapter_4",
+        scene: Some(concat!(valid!(), "aperture_radius = 0.1\n")),
+        stderr: &[
+            "SCENE: the scene has depth of field",
+            "chapter 4",
+            "cargo run --release -p depth-of-field",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "motion_needs_chapter_5",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = 0.5\n\
+             [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"m\"\n\
+             velocity = [1, 0, 0]\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE: the scene has motion blur",
+            "chapter 5",
+            "cargo run --release -p motion-blur",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "zero_velocity_is_at_rest",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = 0.5\n\
+             [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"m\"\n\
+             velocity = [0, 0, 0]\n",
+            camera!(),
+            "shutter = [2, 3]\n"
+        )),
+        code: 0,
+        writes: Some("out.png"),
+        ..DEFAULT
+    },
+    Row {
+        name: "zero_aperture_is_a_pinhole",
+        scene: Some(concat!(
+            valid!(),
+            "aperture_radius = 0\nfocus_distance = 3\n"
+        )),
+        code: 0,
+        writes: Some("out.png"),
+        ..DEFAULT
+    },
+    // --- Rectangle lights are checked like every table, in any chapter.
+    Row {
+        name: "rectangle_light_edges_not_perpendicular",
+        scene: Some(concat!(
+            "[[rectangle_lights]]\ncorner = [0, 4, 0]\nedge_u = [1, 0, 0]\n\
+             edge_v = [1, 0, 1]\nradiance = 5\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:3:1: ",
+            "[[rectangle_lights]]",
+            "must be perpendicular",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "rectangle_light_negative_radiance",
+        scene: Some(concat!(
+            "[[rectangle_lights]]\ncorner = [0, 4, 0]\nedge_u = [1, 0, 0]\n\
+             edge_v = [0, 0, 1]\nradiance = [1, -1, 1]\n",
+            camera!()
+        )),
+        stderr: &["SCENE:5:1: ", "`radiance` must not be negative"],
+        ..DEFAULT
+    },
+    Row {
+        name: "rectangle_light_radiance_and_intensity",
+        scene: Some(concat!(
+            "[[rectangle_lights]]\ncorner = [0, 4, 0]\nedge_u = [1, 0, 0]\n\
+             edge_v = [0, 0, 1]\nradiance = 1\nintensity = 1\n",
+            camera!()
+        )),
+        stderr: &["SCENE:5:1: ", "give `radiance` or `intensity`, not both"],
+        ..DEFAULT
+    },
+    Row {
+        name: "rectangle_light_zero_size_without_normal",
+        scene: Some(concat!(
+            "[[rectangle_lights]]\ncorner = [0, 4, 0]\nedge_u = [0, 0, 0]\n\
+             edge_v = [0, 0, 0]\nintensity = 1\n",
+            camera!()
+        )),
+        stderr: &["SCENE:1:1: ", "zero-size light", "needs a `normal`"],
+        ..DEFAULT
+    },
+    Row {
+        name: "rectangle_light_one_edge_zero",
+        scene: Some(concat!(
+            "[[rectangle_lights]]\ncorner = [0, 4, 0]\nedge_u = [1, 0, 0]\n\
+             edge_v = [0, 0, 0]\nradiance = 1\n",
+            camera!()
+        )),
+        stderr: &["SCENE:4:1: ", "`edge_v` must be a non-zero vector"],
+        ..DEFAULT
+    },
+    Row {
+        name: "rectangle_light_area_underflows",
+        scene: Some(concat!(
+            "[[rectangle_lights]]\ncorner = [0, 4, 0]\nedge_u = [1e-20, 0, 0]\n\
+             edge_v = [0, 0, 1e-20]\nintensity = 1\n",
+            camera!()
+        )),
+        stderr: &["SCENE:3:1: ", "`edge_u` is too short", "underflows f32"],
+        ..DEFAULT
+    },
+    // --- TOML syntax.
+    Row {
+        name: "malformed_toml",
+        scene: Some("[materials.m\nalbedo = 0.5\n"),
+        stderr: &[
+            "SCENE:1:13: ",
+            "unclosed table, expected `]`",
+            "1 | [materials.m",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "duplicate_key",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = 0.5\nalbedo = 0.2\n",
+            camera!()
+        )),
+        stderr: &["SCENE:3:1: ", "duplicate key"],
+        ..DEFAULT
+    },
+    Row {
+        name: "empty_file",
+        scene: Some(""),
+        stderr: &["SCENE:1:1: ", "missing field `camera`"],
+        ..DEFAULT
+    },
+    Row {
+        name: "deep_nesting",
+        // 100 000 nested arrays: the parser's recursion limit, not the
+        // stack, must stop it, and the snippet must not echo the line.
+        scene: None,
+        files: &[("deep_nesting.toml", Content::DeepNesting)],
+        stderr: &["SCENE:1:", "recursion", "..."],
+        ..DEFAULT
+    },
+    Row {
+        name: "not_utf8",
+        scene: None,
+        files: &[(
+            "not_utf8.toml",
+            Content::Bytes(b"[camera]\neye = \"\xff\xfe\"\n"),
+        )],
+        stderr: &["SCENE: ", "cannot read the scene file", "UTF-8"],
+        ..DEFAULT
+    },
+    Row {
+        name: "scene_too_large",
+        scene: None,
+        files: &[("scene_too_large.toml", Content::Sparse17MiB)],
+        stderr: &["SCENE: ", "scene files are limited to 16777216"],
+        ..DEFAULT
+    },
+    Row {
+        name: "scene_missing",
+        scene: None,
+        stderr: &["SCENE: ", "cannot read the scene file"],
+        ..DEFAULT
+    },
+    Row {
+        name: "scene_is_a_folder",
+        scene: None,
+        args: &["DIR", "-o", "DIR/out.png", "--quiet"],
+        stderr: &["DIR: ", "cannot read the scene file"],
+        ..DEFAULT
+    },
+    // --- Fields and types.
+    Row {
+        name: "unknown_field",
+        scene: Some(concat!("[materials.m]\nalbedoo = 0.5\n", camera!())),
+        stderr: &[
+            "SCENE:2:1: ",
+            "unknown field `albedoo`",
+            "expected one of `albedo`, `albedo_texture`",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "unknown_top_level_table",
+        scene: Some(concat!("[lights]\nposition = [0, 1, 0]\n", camera!())),
+        stderr: &["SCENE:1:2: ", "unknown field `lights`", "`point_lights`"],
+        ..DEFAULT
+    },
+    Row {
+        name: "missing_field",
+        scene: Some(concat!(
+            "[[spheres]]\ncenter = [0, 1, 0]\nmaterial = \"m\"\n",
+            camera!()
+        )),
+        stderr: &["SCENE:1:1: ", "missing field `radius`"],
+        ..DEFAULT
+    },
+    Row {
+        name: "wrong_type_colour",
+        scene: Some(concat!("[materials.m]\nalbedo = \"red\"\n", camera!())),
+        stderr: &[
+            "SCENE:2:10: ",
+            "invalid type: string \"red\"",
+            "expected a number or an array [r, g, b] of three numbers",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "wrong_type_number",
+        scene: Some(concat!(
+            "[[spheres]]\ncenter = [0, 1, 0]\nradius = \"1\"\nmaterial = \"m\"\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:3:10: ",
+            "invalid type: string \"1\", expected a number",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "array_instead_of_table",
+        scene: Some(concat!("[spheres]\ncenter = [0, 1, 0]\n", camera!())),
+        stderr: &["SCENE:1:1: ", "invalid type: map, expected a sequence"],
+        ..DEFAULT
+    },
+    Row {
+        name: "colour_of_two_numbers",
+        scene: Some(concat!("[materials.m]\nalbedo = [0.5, 0.5]\n", camera!())),
+        stderr: &[
+            "SCENE:2:10: ",
+            "invalid length 2",
+            "[r, g, b] of three numbers",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "vector_of_four_numbers",
+        scene: Some(concat!(
+            "[[point_lights]]\nposition = [0, 1, 2, 3]\nintensity = 1\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:2:12: ",
+            "invalid length 4, expected an array [x, y, z] of three numbers",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "triangle_of_four_vertices",
+        scene: Some(concat!(
+            "[materials.m]\n[[triangles]]\n\
+             vertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]\nmaterial = \"m\"\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:3:12: ",
+            "invalid length 4, expected an array of three vertices",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "negative_width_in_file",
+        scene: Some(concat!("[render]\nwidth = -5\n", camera!())),
+        stderr: &[
+            "SCENE:2:9: ",
+            "invalid value: integer `-5`, expected a whole number from 0 to 4294967295",
+        ],
+        ..DEFAULT
+    },
+    // --- Numbers out of range.
+    Row {
+        name: "negative_radius",
+        scene: Some(concat!(
+            "[materials.m]\n[[spheres]]\ncenter = [0, 1, 0]\nradius = -1\nmaterial = \"m\"\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:4:1: ",
+            "[[spheres]]: `radius` must be positive, got -1",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "nan_colour",
+        scene: Some(concat!("[materials.m]\nalbedo = nan\n", camera!())),
+        stderr: &[
+            "SCENE:2:1: ",
+            "[materials.m]: `albedo` must be a finite number, got NaN",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "infinite_centre",
+        scene: Some(concat!(
+            "[materials.m]\n[[spheres]]\ncenter = [0, inf, 0]\nradius = 1\nmaterial = \"m\"\n",
+            camera!()
+        )),
+        stderr: &["SCENE:3:1: ", "`center` must be a finite number, got inf"],
+        ..DEFAULT
+    },
+    Row {
+        name: "nan_fov",
+        scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = nan\n"),
+        stderr: &[
+            "SCENE:4:1: ",
+            "[camera]: `fov` must be a finite number, got NaN",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "nan_background",
+        scene: Some(concat!("background = -inf\n", camera!())),
+        stderr: &[
+            "SCENE:1:14: ",
+            "`background` must be a finite number, got -inf",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "reflectance_above_one",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = [0.5, 1.5, 0.5]\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:2:1: ",
+            "`albedo` is a reflectance and must lie in [0, 1], got [0.5, 1.5, 0.5]",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "negative_intensity",
+        scene: Some(concat!(
+            "[[point_lights]]\nposition = [0, 5, 0]\nintensity = -1\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:3:1: ",
+            "[[point_lights]]: `intensity` must not be negative",
+        ],
+        ..DEFAULT
+    },
+    // --- Degenerate geometry.
+    Row {
+        name: "zero_normal",
+        scene: Some(concat!(
+            "[materials.m]\n[[planes]]\npoint = [0, 0, 0]\nnormal = [0, 0, 0]\nmaterial = \"m\"\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:4:1: ",
+            "[[planes]]: `normal` must be a non-zero vector",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "zero_edge",
+        scene: Some(concat!(
+            "[materials.m]\n[[rectangles]]\ncorner = [0, 0, 0]\nedge_u = [0, 0, 0]\n\
+             edge_v = [0, 1, 0]\nmaterial = \"m\"\n",
+            camera!()
+        )),
+        stderr: &["SCENE:4:1: ", "`edge_u` must be a non-zero vector"],
+        ..DEFAULT
+    },
+    Row {
+        name: "overflowing_edge",
+        scene: Some(concat!(
+            "[materials.m]\n[[rectangles]]\ncorner = [0, 0, 0]\nedge_u = [1e20, 0, 0]\n\
+             edge_v = [0, 1, 0]\nmaterial = \"m\"\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:4:1: ",
+            "`edge_u` has a component 1e20, beyond ±1e12 m",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "non_perpendicular_edges",
+        scene: Some(concat!(
+            "[materials.m]\n[[rectangles]]\ncorner = [0, 0, 0]\nedge_u = [1, 0, 0]\n\
+             edge_v = [1, 1, 0]\nmaterial = \"m\"\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:4:1: ",
+            "[[rectangles]]: `edge_u` and `edge_v` must be perpendicular",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "collinear_vertices",
+        scene: Some(concat!(
+            "[materials.m]\n[[triangles]]\nvertices = [[0, 0, 0], [1, 1, 1], [2, 2, 2]]\n\
+             material = \"m\"\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:3:1: ",
+            "the `vertices` of a triangle must not be collinear",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "second_sphere_is_the_bad_one",
+        scene: Some(concat!(
+            "[materials.m]\n\
+             [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"m\"\n\
+             [[spheres]]\ncenter = [0, 1, 0]\nradius = 0\nmaterial = \"m\"\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:8:1: ",
+            "`radius` must be positive, got 0",
+            "8 | radius = 0",
+        ],
+        ..DEFAULT
+    },
+    // --- The camera.
+    Row {
+        name: "parallel_up",
+        scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nup = [0, 0, 2]\nfov = 40\n"),
+        stderr: &[
+            "SCENE:4:1: ",
+            "`up` must not be parallel to the view direction",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "zero_up",
+        scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nup = [0, 0, 0]\nfov = 40\n"),
+        stderr: &["SCENE:4:1: ", "`up` must be a non-zero vector"],
+        ..DEFAULT
+    },
+    Row {
+        name: "eye_at_look_at",
+        scene: Some("[camera]\neye = [0, 1, 0]\nlook_at = [0, 1, 0]\nfov = 40\n"),
+        stderr: &["SCENE:2:1: ", "`eye` and `look_at` must differ"],
+        ..DEFAULT
+    },
+    Row {
+        name: "eye_too_far_from_look_at",
+        // Finite coordinates whose distance overflows: every ray would be
+        // NaN.
+        scene: Some("[camera]\neye = [-3e38, 0, 0]\nlook_at = [3e38, 0, 0]\nfov = 40\n"),
+        stderr: &["SCENE:2:1: ", "`eye` has a component -3e38, beyond ±1e12 m"],
+        ..DEFAULT
+    },
+    // --- The lens (chapter 4): checked in every chapter.
+    Row {
+        name: "lens_negative_aperture_radius",
+        scene: Some(concat!(camera!(), "aperture_radius = -0.1\n")),
+        stderr: &[
+            "SCENE:6:1: ",
+            "[camera]: `aperture_radius` must be positive, or 0 for a pinhole, got -0.1",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_infinite_aperture_radius",
+        scene: Some(concat!(camera!(), "aperture_radius = inf\n")),
+        stderr: &[
+            "SCENE:6:1: ",
+            "`aperture_radius` must be a finite number, got inf",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_huge_aperture_radius",
+        scene: Some(concat!(camera!(), "aperture_radius = 1e13\n")),
+        stderr: &[
+            "SCENE:6:1: ",
+            "`aperture_radius` = 1e13 is larger than 1e12 m",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_zero_focus_distance",
+        scene: Some(concat!(
+            camera!(),
+            "aperture_radius = 0.1\nfocus_distance = 0\n"
+        )),
+        stderr: &["SCENE:7:1: ", "`focus_distance` must be positive, got 0"],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_nan_focus_distance",
+        scene: Some(concat!(camera!(), "focus_distance = nan\n")),
+        stderr: &[
+            "SCENE:6:1: ",
+            "`focus_distance` must be a finite number, got NaN",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_unknown_aperture",
+        scene: Some(concat!(camera!(), "aperture = \"hexagon\"\n")),
+        stderr: &[
+            "SCENE:6:12: ",
+            "unknown variant `hexagon`, expected `disk` or `square`",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_negative_screen_lens_size",
+        scene: Some(concat!(
+            camera!(),
+            "screen_lens = { size = -1, focal_distance = 2 }\n"
+        )),
+        stderr: &[
+            "SCENE:6:17: ",
+            "`screen_lens.size` is the lens's side in pixels and must lie in [0, 1e6], got -1",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_zero_screen_focal_distance",
+        scene: Some(concat!(
+            camera!(),
+            "screen_lens = { size = 16, focal_distance = 0 }\n"
+        )),
+        stderr: &[
+            "SCENE:6:28: ",
+            "`screen_lens.focal_distance` must be positive, got 0",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_screen_lens_unknown_field",
+        scene: Some(concat!(
+            camera!(),
+            "screen_lens = { size = 16, focal_plane = -2 }\n"
+        )),
+        stderr: &[
+            "SCENE:6:",
+            "unknown field `focal_plane`, expected `size` or `focal_distance`",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_screen_and_thin",
+        scene: Some(concat!(
+            camera!(),
+            "aperture_radius = 0.1\nscreen_lens = { size = 16, focal_distance = 2 }\n"
+        )),
+        stderr: &["SCENE:7:1: ", "a camera has one lens"],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_samples_not_square",
+        scene: Some(concat!("[render]\nlens_samples = 10\n", camera!())),
+        stderr: &[
+            "SCENE:2:1: ",
+            "lens_samples (--lens-samples) must be a perfect square",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_samples_not_dividing_spp",
+        scene: Some(concat!("[render]\nspp = 4\nlens_samples = 16\n", camera!())),
+        stderr: &["SCENE:2:1: ", "spp must be a multiple of lens_samples"],
+        ..DEFAULT
+    },
+    Row {
+        name: "lens_sampler_unknown",
+        scene: Some(concat!("[render]\nlens_sampler = \"halton\"\n", camera!())),
+        stderr: &["SCENE:2:16: ", "unknown variant `halton`"],
+        ..DEFAULT
+    },
+    // --- Motion (chapter 5): checked in every chapter.
+    Row {
+        name: "shutter_closes_before_it_opens",
+        scene: Some(concat!(camera!(), "shutter = [1, 0]\n")),
+        stderr: &[
+            "SCENE:6:1: ",
+            "[camera]: `shutter` = [open, close] must not close before it opens, got [1, 0]",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "shutter_infinite",
+        scene: Some(concat!(camera!(), "shutter = [0, inf]\n")),
+        stderr: &[
+            "SCENE:6:1: ",
+            "`shutter` = [open, close] takes finite instants within ±1e6, got [0, inf]",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "shutter_of_three_instants",
+        scene: Some(concat!(camera!(), "shutter = [0, 0.5, 1]\n")),
+        stderr: &[
+            "SCENE:6:",
+            "invalid length 3, expected an array [open, close] of two numbers",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "velocity_nan",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = 0.5\n\
+             [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"m\"\n\
+             velocity = [nan, 0, 0]\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:7:1: ",
+            "[[spheres]]: `velocity` must be a finite number, got NaN",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "velocity_beyond_the_coordinates",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = 0.5\n\
+             [[triangles]]\nvertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\nmaterial = \"m\"\n\
+             velocity = [1e12, 0, 0]\n",
+            camera!(),
+            "shutter = [0, 10]\n"
+        )),
+        stderr: &[
+            "SCENE:6:1: ",
+            "[[triangles]]: `velocity` moves the shape 1e13 m during the shutter [0, 10]",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "velocity_of_two_numbers",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = 0.5\n\
+             [[planes]]\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\nmaterial = \"m\"\n\
+             velocity = [1, 0]\n",
+            camera!()
+        )),
+        stderr: &["SCENE:7:", "invalid length 2, expected an array [x, y, z]"],
+        ..DEFAULT
+    },
+    Row {
+        name: "velocity_on_a_light",
+        scene: Some(concat!(
+            "[[rectangle_lights]]\ncorner = [0, 4, 0]\nedge_u = [1, 0, 0]\n\
+             edge_v = [0, 0, 1]\nradiance = 5\nvelocity = [1, 0, 0]\n",
+            camera!()
+        )),
+        stderr: &["SCENE:6:", "unknown field `velocity`"],
+        ..DEFAULT
+    },
+    Row {
+        name: "time_samples_zero",
+        scene: Some(concat!("[render]\ntime_samples = 0\n", camera!())),
+        stderr: &[
+            "SCENE:2:1: ",
+            "time_samples (--time-samples) must be from 1 to the samples per pixel (16)",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "time_samples_above_spp",
+        scene: Some(concat!("[render]\nspp = 4\ntime_samples = 16\n", camera!())),
+        stderr: &[
+            "SCENE:3:1: ",
+            "per pixel (4): each sample takes one instant, got 16",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "time_scheme_unknown",
+        scene: Some(concat!("[render]\ntime_scheme = \"random\"\n", camera!())),
+        stderr: &[
+            "SCENE:2:",
+            "unknown variant `random`, expected `decorrelated` or `shared_pattern`",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "fov_180",
+        scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = 180\n"),
+        stderr: &["SCENE:4:1: ", "`fov`", "must be below 180, got 180"],
+        ..DEFAULT
+    },
+    Row {
+        name: "fov_zero",
+        scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = 0\n"),
+        stderr: &["SCENE:4:1: ", "`fov` must be positive, got 0"],
+        ..DEFAULT
+    },
+    Row {
+        name: "missing_camera",
+        scene: Some("[materials.m]\nalbedo = 0.5\n"),
+        stderr: &["SCENE:1:1: ", "missing field `camera`"],
+        ..DEFAULT
+    },
+    // --- Materials and textures.
+    Row {
+        name: "unknown_material",
+        scene: Some(concat!(
+            "[materials.m]\n[[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"gold\"\n",
+            camera!()
+        )),
+        stderr: &["SCENE:5:12: ", "unknown material `gold`; defined: `m`"],
+        ..DEFAULT
+    },
+    Row {
+        name: "unknown_texture",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo_texture = \"marble\"\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:2:18: ",
+            "unknown texture `marble`: the scene defines no textures",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "fresnel_with_mirror",
+        scene: Some(concat!(
+            "[materials.glass]\ntransmission = 1\nior = 1.5\nfresnel = true\nmirror = 0.5\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:5:1: ",
+            "[materials.glass]: `mirror` cannot be set with `fresnel = true`",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "texture_of_two_kinds",
+        scene: Some(concat!(
+            "[textures.t]\nchecker = { even = 1, odd = 0 }\nimage = { path = \"grid.png\" }\n",
+            camera!()
+        )),
+        files: &[("grid.png", Content::GridPng)],
+        stderr: &[
+            "SCENE:1:1: ",
+            "a texture has exactly one kind: set `checker` or `image`, not both",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "texture_of_unknown_kind",
+        scene: Some(concat!(
+            "[textures.t]\ncheckers = { even = 1, odd = 0 }\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:2:1: ",
+            "unknown field `checkers`, expected `checker` or `image`",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "texture_of_no_kind",
+        scene: Some(concat!("[textures.t]\n", camera!())),
+        stderr: &["SCENE:1:1: ", "a texture needs one key naming its kind"],
+        ..DEFAULT
+    },
+    Row {
+        name: "missing_texture_file",
+        scene: Some(concat!(
+            "[textures.t]\nimage = { path = \"missing.png\" }\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:1:1: ",
+            "[textures.t]: cannot load texture",
+            "missing.png",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "texture_not_a_png",
+        scene: Some(concat!(
+            "[textures.t]\nimage = { path = \"notes.png\" }\n",
+            camera!()
+        )),
+        files: &[("notes.png", Content::Bytes(b"these are not pixels\n"))],
+        stderr: &[
+            "SCENE:1:1: ",
+            "cannot load texture",
+            "notes.png",
+            "PNG signature",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "texture_in_exr",
+        // Texels are decoded as 8-bit sRGB, so float images are refused
+        // rather than clamped and wrongly gamma-decoded.
+        scene: Some(concat!(
+            "[textures.t]\nimage = { path = \"light.exr\" }\n",
+            camera!()
+        )),
+        files: &[("light.exr", Content::Exr)],
+        stderr: &[
+            "SCENE:1:1: ",
+            "cannot load texture",
+            "light.exr",
+            "PNG signature",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "checker_colour_above_one",
+        // A checker gives albedo, so its colours are reflectances.
+        scene: Some(concat!(
+            "[textures.t]\nchecker = { even = 1.5, odd = 0 }\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:2:13: ",
+            "`even` is a reflectance and must lie in [0, 1]",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "texture_truncated",
+        scene: Some(concat!(
+            "[textures.t]\nimage = { path = \"cut.png\" }\n",
+            camera!()
+        )),
+        files: &[("cut.png", Content::TruncatedGridPng)],
+        stderr: &["SCENE:1:1: ", "cannot load texture", "cut.png"],
+        ..DEFAULT
+    },
+    Row {
+        name: "texture_too_large",
+        // The header alone claims 10^10 pixels; the limits refuse it
+        // before anything is allocated.
+        scene: Some(concat!(
+            "[textures.t]\nimage = { path = \"huge.png\" }\n",
+            camera!()
+        )),
+        files: &[("huge.png", Content::HugePngHeader)],
+        stderr: &["SCENE:1:1: ", "cannot load texture", "huge.png", "limit"],
+        ..DEFAULT
+    },
+    // --- Render settings in the file.
+    Row {
+        name: "zero_width_in_file",
+        scene: Some(concat!("[render]\nwidth = 0\n", camera!())),
+        stderr: &[
+            "SCENE:2:1: ",
+            "[render]: width must be between 1 and 16384 pixels, got 0",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "absurd_width_in_file",
+        scene: Some(concat!("[render]\nwidth = 100000\n", camera!())),
+        stderr: &[
+            "SCENE:2:1: ",
+            "width must be between 1 and 16384 pixels, got 100000",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "too_many_pixels_in_file",
+        scene: Some(concat!(
+            "[render]\nwidth = 16384\nheight = 16384\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:1:1: ",
+            "16384x16384 is 268435456 pixels, more than the limit",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "non_square_spp_in_file",
+        scene: Some(concat!("[render]\nspp = 10\n", camera!())),
+        stderr: &["SCENE:2:1: ", "spp must be a perfect square", "got 10"],
+        ..DEFAULT
+    },
+    Row {
+        name: "deep_recursion_in_file",
+        scene: Some(concat!("[render]\nmax_depth = 100\n", camera!())),
+        stderr: &["SCENE:2:1: ", "max_depth must be at most 64, got 100"],
+        ..DEFAULT
+    },
+    // Chapter 3's choices are read and checked by every chapter's binary.
+    Row {
+        name: "non_square_gloss_rays_in_file",
+        scene: Some(concat!("[render]\ngloss_rays = 10\n", camera!())),
+        stderr: &[
+            "SCENE:2:1: ",
+            "gloss_rays (--gloss-rays) must be a perfect square",
+            "got 10",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "zero_gloss_rays_in_file",
+        scene: Some(concat!("[render]\ngloss_rays = 0\n", camera!())),
+        stderr: &["SCENE:2:1: ", "from 1 to 65536", "got 0"],
+        ..DEFAULT
+    },
+    Row {
+        name: "unknown_gloss_estimator_in_file",
+        scene: Some(concat!(
+            "[render]\ngloss_estimator = \"cosine\"\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:2:19: ",
+            "unknown variant `cosine`",
+            "`seed`, `uniform`, `importance`",
+        ],
+        ..DEFAULT
+    },
+    // --- Render settings on the command line.
+    Row {
+        name: "zero_spp",
+        args: &["SCENE", "-o", "DIR/out.png", "--spp", "0"],
+        stderr: &["invalid render settings: spp must be between 1 and 65536, got 0"],
+        ..DEFAULT
+    },
+    Row {
+        name: "non_square_spp",
+        args: &["SCENE", "-o", "DIR/out.png", "--spp", "10"],
+        stderr: &["spp must be a perfect square", "got 10"],
+        ..DEFAULT
+    },
+    Row {
+        name: "too_many_spp",
+        args: &["SCENE", "-o", "DIR/out.png", "--spp", "66049"],
+        stderr: &["spp must be between 1 and 65536, got 66049"],
+        ..DEFAULT
+    },
+    Row {
+        name: "zero_width",
+        args: &["SCENE", "-o", "DIR/out.png", "--width", "0"],
+        stderr: &["width must be between 1 and 16384 pixels, got 0"],
+        ..DEFAULT
+    },
+    Row {
+        name: "absurd_height",
+        args: &["SCENE", "-o", "DIR/out.png", "--height", "100000"],
+        stderr: &["height must be between 1 and 16384 pixels, got 100000"],
+        ..DEFAULT
+    },
+    Row {
+        name: "too_many_pixels",
+        args: &[
+            "SCENE",
+            "-o",
+            "DIR/out.png",
+            "--width",
+            "16384",
+            "--height",
+            "10000",
+        ],
+        stderr: &["16384x10000 is 163840000 pixels, more than the limit of 67108864"],
+        ..DEFAULT
+    },
+    Row {
+        name: "too_deep",
+        args: &["SCENE", "-o", "DIR/out.png", "--max-depth", "65"],
+        stderr: &["max_depth must be at most 64, got 65"],
+        ..DEFAULT
+    },
+    Row {
+        name: "zero_threads",
+        args: &["SCENE", "-o", "DIR/out.png", "--threads", "0"],
+        stderr: &["--threads must be between 1 and 1024, got 0"],
+        ..DEFAULT
+    },
+    Row {
+        name: "absurd_threads",
+        args: &["SCENE", "-o", "DIR/out.png", "--threads", "100000"],
+        stderr: &["--threads must be between 1 and 1024, got 100000"],
+        ..DEFAULT
+    },
+    // --- The output file.
+    Row {
+        name: "unknown_extension",
+        args: &["SCENE", "-o", "DIR/out.jpg"],
+        stderr: &[
+            "cannot tell the image format of DIR/out.jpg",
+            "must end in .png or .exr",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "variance_not_exr",
+        args: &[
+            "SCENE",
+            "-o",
+            "DIR/out.png",
+            "--variance",
+            "DIR/variance.png",
+        ],
+        stderr: &["--variance DIR/variance.png: the variance image must be an .exr file"],
+        ..DEFAULT
+    },
+    Row {
+        name: "no_extension",
+        args: &["SCENE", "-o", "DIR/out"],
+        stderr: &["DIR/out", "must end in .png or .exr"],
+        ..DEFAULT
+    },
+    Row {
+        name: "missing_output_folder",
+        args: &["SCENE", "-o", "DIR/renders/out.png"],
+        stderr: &["cannot write DIR/renders/out.png: the folder DIR/renders does not exist"],
+        ..DEFAULT
+    },
+    Row {
+        name: "output_folder_is_a_file",
+        args: &["SCENE", "-o", "DIR/notes.txt/out.png"],
+        files: &[("notes.txt", Content::Bytes(b"not a folder\n"))],
+        stderr: &["cannot write DIR/notes.txt/out.png: DIR/notes.txt is a file, not a folder"],
+        ..DEFAULT
+    },
+    Row {
+        name: "output_is_a_folder",
+        args: &["SCENE", "-o", "DIR", "--quiet"],
+        stderr: &["cannot write DIR: it is a folder"],
+        ..DEFAULT
+    },
+    Row {
+        name: "output_is_a_folder_named_png",
+        args: &[
+            "SCENE",
+            "-o",
+            "DIR/render.png/",
+            "--width",
+            "8",
+            "--height",
+            "6",
+        ],
+        files: &[("render.png/keep", Content::Bytes(b""))],
+        stderr: &["-o DIR/render.png/: the trailing `/` names a folder"],
+        ..DEFAULT
+    },
+    Row {
+        name: "failure_keeps_the_old_image",
+        scene: Some(concat!("[materials.m]\nalbedo = 2\n", camera!())),
+        files: &[("out.png", Content::Bytes(b"the previous render"))],
+        stderr: &["SCENE:2:1: ", "`albedo` is a reflectance"],
+        ..DEFAULT
+    },
+    // --- Usage errors, reported by clap with status 2.
+    Row {
+        name: "unknown_flag",
+        args: &["SCENE", "-o", "DIR/out.png", "--samples", "4"],
+        code: 2,
+        stderr: &["unexpected argument '--samples'"],
+        ..DEFAULT
+    },
+    Row {
+        name: "non_numeric_spp",
+        args: &["SCENE", "-o", "DIR/out.png", "--spp", "many"],
+        code: 2,
+        stderr: &["invalid value 'many' for '--spp <SPP>'"],
+        ..DEFAULT
+    },
+    Row {
+        name: "negative_seed",
+        args: &["SCENE", "-o", "DIR/out.png", "--seed=-1"],
+        code: 2,
+        stderr: &["invalid value '-1' for '--seed <SEED>'"],
+        ..DEFAULT
+    },
+    Row {
+        name: "no_scene_argument",
+        args: &["-o", "DIR/out.png"],
+        code: 2,
+        stderr: &["the following required arguments were not provided"],
+        ..DEFAULT
+    },
+];
+
+#[test]
+fn bad_input_fails_cleanly_with_a_clear_message() {
+    run_rows(ROWS);
+}
