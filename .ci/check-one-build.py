@@ -18,7 +18,7 @@ import subprocess
 import sys
 
 MEMBERS = ["common", "whitted", "soft-shadows", "rough-reflection", "depth-of-field",
-           "motion-blur", "reference-tests"]
+           "motion-blur", "reference-tests", "tools"]
 
 
 def feature_sets(*args):

@@ -20,7 +20,7 @@ images=book/src/images
 mkdir -p "$images"
 
 echo "building the chapter binaries and the figure tools (release)..."
-cargo build --release -q -p whitted -p soft-shadows -p rough-reflection -p depth-of-field -p motion-blur -p reference-tests
+cargo build --release -q -p whitted -p soft-shadows -p rough-reflection -p depth-of-field -p motion-blur -p tools
 
 # render CHAPTER SCENE OUTPUT [FLAGS...]: one figure, with the chapter's binary.
 render() {
@@ -202,7 +202,7 @@ render motion-blur scenes/motion-soft-shadows.toml "$images/motion-soft-shadows.
 
 # The sampling appendix: where each sampler puts one pixel's samples.
 echo "drawing the samplers' point sets..."
-cargo run --release -q -p reference-tests --bin point-sets -- --book
+cargo run --release -q -p tools --bin point-sets -- --book
 
 # The acceleration appendix: the cover of Ray Tracing in One Weekend, and
 # the time per ray against the number of shapes, with and without the
@@ -211,12 +211,12 @@ cargo run --release -q -p reference-tests --bin point-sets -- --book
 # tests/peer/one_weekend.sh --book, run by hand.
 echo "rendering the acceleration appendix's figure and timing the hierarchy..."
 render whitted scenes/one-weekend.toml "$images/one-weekend.png" --width 600 --height 338
-cargo run --release -q -p reference-tests --bin acceleration -- --book
+cargo run --release -q -p tools --bin acceleration -- --book
 
 # Speed against error for every strategy of every chapter (slow: it renders
 # each chapter's scene many times, and its converged reference once, cached
 # under target/report-cache/).
 echo "measuring speed against error (the reports)..."
-cargo run --release -q -p reference-tests --bin report -- --book
+cargo run --release -q -p tools --bin report -- --book
 
 echo "done: figures in $images/, reports in book/src/reports/"

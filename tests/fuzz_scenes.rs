@@ -13,7 +13,7 @@
 //!
 //! ```sh
 //! FUZZ_ITERATIONS=200000 FUZZ_SEED=7 cargo test --release -p reference-tests \
-//!     --test fuzz_scenes -- --nocapture
+//!     --test checks fuzz_scenes:: -- --nocapture
 //! ```
 //!
 //! A failure prints the seed and iteration of each bad mutant and the

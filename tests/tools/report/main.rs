@@ -1,9 +1,9 @@
 //! `report`: speed against error for every strategy of every chapter.
 //!
 //! ```text
-//! cargo run --release -p reference-tests --bin report              # every chapter, into target/reports/
-//! cargo run --release -p reference-tests --bin report -- --chapter 1
-//! cargo run --release -p reference-tests --bin report -- --book     # into book/src/reports/
+//! cargo run --release -p tools --bin report              # every chapter, into target/reports/
+//! cargo run --release -p tools --bin report -- --chapter 1
+//! cargo run --release -p tools --bin report -- --book     # into book/src/reports/
 //! ```
 //!
 //! For each chapter's scene and each strategy × samples per pixel, renders
@@ -93,8 +93,14 @@ impl Args {
     }
 }
 
+/// The workspace root, two levels above this package (`tests/tools`).
 fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    manifest
+        .ancestors()
+        .nth(2)
+        .unwrap_or(manifest)
+        .to_path_buf()
 }
 
 /// The converged reference, from the cache or rendered now.
@@ -177,7 +183,7 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
     let how = format!(
         "{} at {}x{}, {threads} threads; time: median of {} runs with different seeds, RMSE: \
          from their mean squared error; reference: {} spp. \
-         Reproduce: `cargo run --release -p reference-tests --bin report -- --chapter {}`.",
+         Reproduce: `cargo run --release -p tools --bin report -- --chapter {}`.",
         chapter.scene, width, height, args.runs, args.reference_spp, chapter.number
     );
     let out = args.out();

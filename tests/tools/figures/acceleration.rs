@@ -2,8 +2,8 @@
 //! bounding volume hierarchy and without ("Acceleration" appendix).
 //!
 //! ```text
-//! cargo run --release -p reference-tests --bin acceleration              # into target/reports/
-//! cargo run --release -p reference-tests --bin acceleration -- --book    # into book/src/reports/
+//! cargo run --release -p tools --bin acceleration              # into target/reports/
+//! cargo run --release -p tools --bin acceleration -- --book    # into book/src/reports/
 //! ```
 //!
 //! On one thread, for 10 to 100 000 random spheres filling a tenth of a
@@ -218,8 +218,9 @@ struct Args {
 
 fn main() -> std::process::ExitCode {
     let args = Args::parse();
+    // This package, `tests/tools`, sits two levels below the workspace root.
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let workspace = manifest.parent().unwrap_or(manifest);
+    let workspace = manifest.ancestors().nth(2).unwrap_or(manifest);
     let folder = match (args.out, args.book) {
         (Some(folder), _) => folder,
         (None, true) => workspace.join("book/src/reports"),

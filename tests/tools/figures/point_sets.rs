@@ -2,9 +2,9 @@
 //! appendix).
 //!
 //! ```text
-//! cargo run --release -p reference-tests --bin point-sets              # into target/point-sets/
-//! cargo run --release -p reference-tests --bin point-sets -- --out DIR
-//! cargo run --release -p reference-tests --bin point-sets -- --book    # into the book's images
+//! cargo run --release -p tools --bin point-sets              # into target/point-sets/
+//! cargo run --release -p tools --bin point-sets -- --out DIR
+//! cargo run --release -p tools --bin point-sets -- --book    # into the book's images
 //! ```
 //!
 //! Writes, for each sampler, the 16 film samples of one pixel and the light
@@ -99,9 +99,9 @@ struct Args {
 
 fn main() -> std::process::ExitCode {
     let args = Args::parse();
-    // The `tests` crate sits one level below the workspace root.
+    // This package, `tests/tools`, sits two levels below the workspace root.
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let workspace = manifest.parent().unwrap_or(manifest);
+    let workspace = manifest.ancestors().nth(2).unwrap_or(manifest);
     let folder = match (args.out, args.book) {
         (Some(folder), _) => folder,
         (None, true) => workspace.join("book/src/images/point-sets"),
