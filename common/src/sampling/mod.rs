@@ -16,5 +16,5 @@ pub mod warps;
 pub use pixel_rng::PixelRng;
 pub use sampler::{Dimension, PixelSampler, SamplerKind, SamplerOverrides};
 pub use shadow_pattern::{ShadowJitter, ShadowPattern};
-pub(crate) use stratified::keep_in_stratum;
+pub(crate) use stratified::{column_and_row, keep_in_stratum};
 pub use stratified::{stratified_1d, stratified_2d};

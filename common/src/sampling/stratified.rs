@@ -14,7 +14,7 @@ use crate::math::Vec2;
 /// cells in row-major order.
 pub fn stratified_2d(index: u32, strata_per_axis: u32, rng: &mut PixelRng) -> Vec2 {
     let k = strata_per_axis;
-    let (column, row) = (index % k, index / k);
+    let (column, row) = column_and_row(index, k);
     let jitter = Vec2::new(rng.uniform(), rng.uniform());
     let point = (Vec2::new(column as f32, row as f32) + jitter) / k as f32;
     Vec2::new(
@@ -23,6 +23,19 @@ pub fn stratified_2d(index: u32, strata_per_axis: u32, rng: &mut PixelRng) -> Ve
     )
 }
 // ANCHOR_END: stratified_2d
+
+/// The column and row, `(n mod k, n / k)`, of stratum `n` of a `k × k`
+/// grid. An integer division takes tens of cycles, more than the rest of
+/// a light sample's arithmetic; for a power of two `k` (4, 16, 64 or 256
+/// spp) a mask and a shift give the same two numbers.
+#[inline]
+pub(crate) fn column_and_row(n: u32, k: u32) -> (u32, u32) {
+    if k.is_power_of_two() {
+        (n & (k - 1), n >> k.trailing_zeros())
+    } else {
+        (n % k, n / k)
+    }
+}
 
 // ANCHOR: stratified_1d
 /// A jittered point in stratum `stratum` of `strata` equal intervals of
@@ -66,6 +79,15 @@ pub(crate) fn keep_in_stratum(point: f32, stratum: u32, strata: u32) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn column_and_row_are_the_remainder_and_the_quotient() {
+        for k in 1..=20 {
+            for n in (0..k * k).chain([u32::MAX - 1, u32::MAX]) {
+                assert_eq!(column_and_row(n, k), (n % k, n / k), "n {n}, k {k}");
+            }
+        }
+    }
 
     #[test]
     fn each_cell_gets_exactly_one_sample() {

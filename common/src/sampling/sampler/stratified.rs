@@ -25,14 +25,14 @@
 
 use super::hashed_uniforms;
 use crate::math::Vec2;
-use crate::sampling::keep_in_stratum;
+use crate::sampling::{column_and_row, keep_in_stratum};
 
 // ANCHOR: stratified_strategy
 /// Sample `index` of a 2D dimension of `k × k` strata whose key is `key`.
 pub(super) fn sample_2d(key: u64, index: u32, strata_per_axis: u32) -> Vec2 {
     let k = strata_per_axis;
     let stratum = permutation_element(index, k * k, key as u32);
-    let (column, row) = (stratum % k, stratum / k);
+    let (column, row) = column_and_row(stratum, k);
     let jitter = hashed_uniforms(key, index);
     let point = (Vec2::new(column as f32, row as f32) + jitter) / k as f32;
     Vec2::new(
@@ -95,6 +95,12 @@ pub(super) fn permutation_element(index: u32, length: u32, key: u32) -> u32 {
             break;
         }
     }
-    ((i as u64 + p as u64) % length as u64) as u32
+    // `(i + p) mod length`; for a power of two, the usual spp, the mask
+    // gives the same value without an integer division.
+    if length.is_power_of_two() {
+        i.wrapping_add(p) & (length - 1)
+    } else {
+        ((i as u64 + p as u64) % length as u64) as u32
+    }
 }
 // ANCHOR_END: permutation_element
