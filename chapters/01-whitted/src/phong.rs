@@ -40,6 +40,13 @@ pub fn phong_brdf(
     if one_minus_cos_alpha >= 1.0 {
         return diffuse;
     }
+    // Far outside a sharp lobe the power is exactly zero: ln(1 − x) < −x,
+    // so n x > 104 makes the exponent below −104, where libm's expf
+    // returns 0 (its results are subnormal down to −103.97 and zero
+    // beyond). Skipping both functions there changes no bit of the result.
+    if exponent * one_minus_cos_alpha > 104.0 {
+        return diffuse;
+    }
     let power = libm::expf(exponent * libm::log1pf(-one_minus_cos_alpha));
     let lobe = (exponent + 2.0) / (2.0 * PI) * power;
     diffuse + specular * lobe
@@ -118,6 +125,35 @@ mod tests {
                     to_viewer,
                 );
                 assert!(f.is_finite() && f.x >= 0.0, "n = {exponent}: {f:?}");
+            }
+        }
+    }
+
+    /// The skip of the power where it is zero changes no bit: against the
+    /// power computed everywhere, with no diffuse part to hide a small
+    /// lobe, over exponents 1 to 1e7 and angles out to 90 degrees.
+    #[test]
+    fn skipping_the_zero_power_changes_no_bit() {
+        for exponent in [1.0, 10.0, 100.0, 400.0, 1e4, 1e6, 1e7] {
+            for step in 0..20_000 {
+                let angle = step as f32 / 20_000.0 * std::f32::consts::FRAC_PI_2;
+                let to_viewer = Vec3A::new(angle.sin(), 0.0, angle.cos());
+                let f = phong_brdf(
+                    Vec3A::ZERO,
+                    Vec3A::ONE,
+                    exponent,
+                    Vec3A::Z,
+                    Vec3A::Z,
+                    to_viewer,
+                );
+                let x = 0.5 * (Vec3A::Z - to_viewer).length_squared();
+                let full = if x >= 1.0 {
+                    0.0
+                } else {
+                    let power = libm::expf(exponent * libm::log1pf(-x));
+                    (exponent + 2.0) / (2.0 * PI) * power
+                };
+                assert_eq!(f.x.to_bits(), full.to_bits(), "n = {exponent}, x = {x}");
             }
         }
     }
