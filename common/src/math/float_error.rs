@@ -26,6 +26,7 @@ pub fn gamma(n: u32) -> f32 {
 /// The origin is moved along the normal by the projection of the error box
 /// onto it, to the side `direction` points to, and then rounded one ulp
 /// further away so that the rounding of the addition cannot undo the offset.
+#[inline]
 pub fn offset_ray_origin(p: Vec3A, error: Vec3A, normal: Vec3A, direction: Vec3A) -> Vec3A {
     let distance = normal.abs().dot(error);
     let mut offset = distance * normal;
