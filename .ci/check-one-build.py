@@ -13,7 +13,16 @@ ask for the same features in the normal build, with a comment saying why.
 The same holds between `cargo test --workspace` and a learner's
 `cargo test -p whitted` (or any member): neither may rebuild what the other
 built. This check runs `cargo tree` only (no build): a few seconds.
+
+Features are not the only cause. A profile setting for one package can also
+split its build: `[profile.test.package.common]` looked as if it set only
+common's unit tests, but `cargo test` built common's library with it too, and
+every chapter above it, a second time. So, run after `cargo test --workspace`
+with `--after-tests`, the check also asks cargo to build the first command
+and each member's tests, and fails if any of them compiles anything: the
+test build must already hold all of it.
 """
+import json
 import subprocess
 import sys
 
@@ -38,6 +47,35 @@ def feature_sets(*args):
     return sets
 
 
+def compiled_units(*args):
+    """The units a cargo build command compiles rather than finds fresh."""
+    out = subprocess.run(
+        ["cargo", *args, "--message-format", "json"],
+        check=True, capture_output=True, text=True,
+    ).stdout
+    units = []
+    for line in out.splitlines():
+        message = json.loads(line)
+        if message.get("reason") == "compiler-artifact" and not message["fresh"]:
+            units.append(f"{message['target']['name']} ({', '.join(message['target']['kind'])})")
+    return units
+
+
+if "--after-tests" in sys.argv[1:]:
+    commands = [["build", "-p", "motion-blur"]]
+    commands += [["test", "--no-run", "-p", member] for member in MEMBERS]
+    failed = False
+    for command in commands:
+        units = compiled_units(*command)
+        if units:
+            failed = True
+            print(f"after `cargo test --workspace`, `cargo {' '.join(command)}` compiled again: "
+                  f"{', '.join(units)}", file=sys.stderr)
+    if failed:
+        sys.exit(1)
+    print(f"one build: after `cargo test --workspace`, `cargo build -p motion-blur` and "
+          f"`cargo test --no-run -p` of each of the {len(MEMBERS)} members compile nothing")
+    sys.exit(0)
 
 workspace_tests = feature_sets("--workspace", "-e", "normal,build,dev")
 builds = {"cargo run -p motion-blur": feature_sets("-p", "motion-blur", "-e", "normal,build")}
