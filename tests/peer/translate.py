@@ -8,8 +8,8 @@ falloff), the pinhole camera with its vertical field of view, and chapter
 4's thin lens with a disk aperture (Mitsuba's `thinlens` sensor, see
 `sensor`). Anything else (textures, Phong highlights, mirrors and chapter
 3's rough lobes, glass, ambient terms, triangles, zero-size lights, a
-background colour, the square aperture, the 2005 project's screen lens)
-raises `Untranslatable` naming the field, rather than rendering something
+background colour, the square aperture, the 2005 project's screen lens,
+chapter 5's moving shapes and shutter) raises `Untranslatable` naming the field, rather than rendering something
 that only looks like the same scene.
 
 An infinite plane becomes a square of side `2 * PLANE_HALF_SIZE` centred
@@ -146,6 +146,17 @@ def translate(mi, scene, width, height, spp, seed, integrator):
     the first."""
     refused = [f"`{key}` is not translated" for key in ("background", "textures", "triangles")
                if scene.get(key)]
+    # Mitsuba 3.9.1 has no moving shapes: its sensors' shutter_open and
+    # shutter_close give each ray a time, but no shape, emitter or BSDF
+    # plugin reads it (mitsuba3 issue #1343; it has no AnimatedTransform).
+    # A moving shape would be rendered standing still at its t = 0 place.
+    moving = [f"{kind}[{index}]" for kind in ("spheres", "rectangles", "triangles", "planes")
+              for index, shape in enumerate(scene.get(kind, [])) if "velocity" in shape]
+    if moving:
+        refused.append(f"`velocity` on {', '.join(moving)}: Mitsuba 3.9.1's shapes do not move "
+                       "(its shutter times reach no shape plugin)")
+    if "shutter" in scene.get("camera", {}):
+        refused.append("`camera.shutter`: Mitsuba 3.9.1 renders no motion blur")
 
     def attempt(make, *arguments):
         """`make(*arguments)`, or None with its refusal noted."""
