@@ -12,6 +12,7 @@
 //! ```
 
 mod cli;
+mod earlier_steps;
 mod furnace;
 mod reference;
 mod snapshots;
