@@ -14,5 +14,6 @@
 mod cli;
 mod earlier_steps;
 mod furnace;
+mod hard_cases;
 mod reference;
 mod snapshots;
