@@ -15,5 +15,6 @@ mod cli;
 mod earlier_steps;
 mod furnace;
 mod hard_cases;
+mod ray_counts;
 mod reference;
 mod snapshots;
