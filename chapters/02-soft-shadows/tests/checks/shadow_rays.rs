@@ -1,9 +1,10 @@
-//! Chapter 2's shadow rays where rounding decides: a rectangle light flush
-//! with the ceiling it is set in.
+//! Chapter 2's shadow rays where rounding decides, a rectangle light flush
+//! with the ceiling it is set in, and where a light reaches no point.
 
 use common::render::Progress;
+use common::sampling::{ShadowJitter, ShadowPattern};
 use common::scene::Scene;
-use soft_shadows::{LightSampling, SoftShadows};
+use soft_shadows::{Estimator, LightSampling, SoftShadows};
 use std::path::Path;
 
 fn scene_from(text: &str) -> Scene {
@@ -78,4 +79,49 @@ radiance = 5
             "{light_sampling:?}: pixels darkened by the ceiling"
         );
     }
+}
+
+/// A light that reaches no point changes nothing: with a second rectangle
+/// light under the floor, facing down, away from every point of the scene,
+/// the 2005 project's 16 shadow rays per point give the same image, byte
+/// for byte, as without it. `rectangle_light` skips such a light before
+/// its pattern draws anything, so the lights after it get the same random
+/// numbers; a light that spent its 16 draws on zeros would leave the
+/// expectation alone but change every later draw, and so the image.
+#[test]
+fn a_light_facing_away_from_every_point_changes_no_pixel() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/soft-shadows.toml");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
+    let facing_away = "[[rectangle_lights]]\ncorner = [-1.0, -5.0, -1.0]\n\
+                       edge_u = [2.0, 0.0, 0.0]\nedge_v = [0.0, 0.0, 2.0]\nradiance = 10\n\n";
+    let first_light = text
+        .find("[[rectangle_lights]]")
+        .expect("the scene has a light");
+    let with_it = format!(
+        "{}{facing_away}{}",
+        &text[..first_light],
+        &text[first_light..]
+    );
+    let (alone, with_it) = (scene_from(&text), scene_from(&with_it));
+    assert_eq!(
+        with_it.rectangle_lights.len(),
+        alone.rectangle_lights.len() + 1
+    );
+    let settings = common::render::RenderSettings {
+        width: 32,
+        height: 24,
+        spp: 4,
+        ..alone.settings
+    };
+    let tracer = SoftShadows {
+        estimator: Estimator::ShadowRays(ShadowPattern::new(ShadowJitter::RandomJitter, 4, 3)),
+        ..SoftShadows::default()
+    };
+    let render = |scene: &Scene| whitted::render_with(&tracer, scene, &settings, Progress::Quiet);
+    let (alone, with_it) = (render(&alone), render(&with_it));
+    assert!(
+        alone.film.pixels == with_it.film.pixels,
+        "the light facing away changed the image"
+    );
+    assert_eq!(alone.rays, with_it.rays);
 }
