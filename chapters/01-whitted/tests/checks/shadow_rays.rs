@@ -1,7 +1,7 @@
 //! Chapter 1's shadow rays in the places where rounding decides: a surface
-//! through the light point, a light a millimetre above a floor far from
-//! the origin, a light inside a small sphere far away, and a light below
-//! the floor it would light.
+//! through the light point (near the origin and 30 km from it), a light a
+//! millimetre above a floor far from the origin, a light inside a small
+//! sphere far away, and a light below the floor it would light.
 
 use common::math::Vec2;
 use common::render::{Progress, RenderSettings};
@@ -10,6 +10,62 @@ use std::path::Path;
 
 fn scene_from(text: &str) -> Scene {
     Scene::parse(text, Path::new("inline.toml")).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A diffuse sphere over a floor, lit by a point light that lies in the
+/// floor's plane, everything moved `offset` metres along x and z.
+fn sphere_with_a_light_in_the_floor(offset: f32) -> Scene {
+    let text = format!(
+        r#"
+background = 0
+[render]
+width = 48
+height = 36
+spp = 4
+[camera]
+eye = [{x0}, 1.5, {z4}]
+look_at = [{x0}, 0.5, {z0}]
+fov = 40
+[materials.white]
+albedo = 0.8
+[[spheres]]
+center = [{x0}, 0.6, {z0}]
+radius = 0.5
+material = "white"
+[[planes]]
+point = [{x0}, 0.0, {z0}]
+normal = [0.0, 1.0, 0.0]
+material = "white"
+[[point_lights]]
+position = [{xl}, 0.0, {zl}]
+intensity = 10
+"#,
+        x0 = offset,
+        z0 = offset,
+        z4 = offset - 4.0,
+        xl = offset + 1.7,
+        zl = offset - 1.3,
+    );
+    scene_from(&text)
+}
+
+/// The number of pixels of the sphere-over-a-floor scene at `offset` that
+/// the floor darkens, and the number the light reaches without the floor.
+fn pixels_darkened_by_the_floor(offset: f32) -> (usize, usize) {
+    let with_floor = sphere_with_a_light_in_the_floor(offset);
+    let mut without_floor = with_floor.clone();
+    without_floor.planes.clear();
+    let settings = with_floor.settings;
+    let a = whitted::render(&with_floor, &settings, Progress::Quiet).film;
+    let b = whitted::render(&without_floor, &settings, Progress::Quiet).film;
+    let lit = b.pixels.iter().filter(|p| p.x > 0.01).count();
+    let speckles = a
+        .pixels
+        .iter()
+        .zip(&b.pixels)
+        .filter(|(pa, pb)| (**pa - **pb).abs().max_element() > 1e-6 * pb.max_element())
+        .count();
+    (speckles, lit)
 }
 
 /// A diffuse sphere lit by a point light that lies in the floor's plane.
@@ -21,47 +77,28 @@ fn scene_from(text: &str) -> Scene {
 /// by rounding and left dark speckles on the sphere.
 #[test]
 fn a_floor_through_the_point_light_blocks_nothing() {
-    let text = r#"
-background = 0
-[render]
-width = 48
-height = 36
-spp = 4
-[camera]
-eye = [0.0, 1.5, -4.0]
-look_at = [0.0, 0.5, 0.0]
-fov = 40
-[materials.white]
-albedo = 0.8
-[[spheres]]
-center = [0.0, 0.6, 0.0]
-radius = 0.5
-material = "white"
-[[planes]]
-point = [0.0, 0.0, 0.0]
-normal = [0.0, 1.0, 0.0]
-material = "white"
-[[point_lights]]
-position = [1.7, 0.0, -1.3]
-intensity = 10
-"#;
-    let with_floor = scene_from(text);
-    let mut without_floor = with_floor.clone();
-    without_floor.planes.clear();
-    let settings = with_floor.settings;
-    let a = whitted::render(&with_floor, &settings, Progress::Quiet).film;
-    let b = whitted::render(&without_floor, &settings, Progress::Quiet).film;
-    let lit = b.pixels.iter().filter(|p| p.x > 0.01).count();
+    let (speckles, lit) = pixels_darkened_by_the_floor(0.0);
     assert!(
         lit > 40,
         "the light must reach the sphere: {lit} lit pixels"
     );
-    let speckles = a
-        .pixels
-        .iter()
-        .zip(&b.pixels)
-        .filter(|(pa, pb)| (**pa - **pb).abs().max_element() > 1e-6 * pb.max_element())
-        .count();
+    assert_eq!(
+        speckles, 0,
+        "pixels darkened by the floor the light lies in"
+    );
+}
+
+/// The same 30 km from the origin, where the floor's hit points carry
+/// rounding of millimetres: the occlusion test's margin grows with the
+/// light point's coordinates, and must be taken off the ray's length, not
+/// added to it (which lets the ray reach the floor the light lies in).
+#[test]
+fn a_floor_through_the_point_light_blocks_nothing_far_from_the_origin() {
+    let (speckles, lit) = pixels_darkened_by_the_floor(3e4);
+    assert!(
+        lit > 40,
+        "the light must reach the sphere: {lit} lit pixels"
+    );
     assert_eq!(
         speckles, 0,
         "pixels darkened by the floor the light lies in"

@@ -125,3 +125,69 @@ fn a_light_facing_away_from_every_point_changes_no_pixel() {
     );
     assert_eq!(alone.rays, with_it.rays);
 }
+
+/// A tilted rectangle light set flush into a tilted ceiling 30 km from the
+/// origin, over a sphere. There a light sample `corner + u e_u + v e_v`
+/// carries rounding of a few millimetres (an ulp of 3·10⁴ is 2 mm), enough
+/// to put it off the wall's plane by more than the relative margin of
+/// [`whitted::SHADOW_EPSILON`] leaves at 3 m. The occlusion test stops short
+/// by that rounding too, so the ceiling blocks nothing: the sphere is the
+/// same with the ceiling as without, pixel for pixel. (The camera sees
+/// neither the ceiling nor the light.)
+#[test]
+fn a_tilted_light_flush_with_a_far_ceiling_blocks_nothing() {
+    let text = r#"
+background = 0
+[render]
+width = 48
+height = 36
+spp = 4
+[camera]
+eye = [30000.0, 1.5, 29996.0]
+look_at = [30000.0, 0.5, 30000.0]
+fov = 25
+[materials.white]
+albedo = 0.8
+[[spheres]]
+center = [30000.0, 0.5, 30000.0]
+radius = 0.5
+material = "white"
+[[planes]]
+point = [29999.5, 3.0, 29999.0]
+normal = [0.0, -1.0, 0.3]
+material = "white"
+[[rectangle_lights]]
+corner = [29999.5, 3.0, 29999.0]
+edge_u = [1.0, 0.0, 0.0]
+edge_v = [0.0, 0.21, 0.7]
+radiance = 5
+"#;
+    let with_ceiling_far = scene_from(text);
+    let mut without_ceiling_far = with_ceiling_far.clone();
+    without_ceiling_far.planes.clear();
+    let settings = with_ceiling_far.settings;
+    for light_sampling in LightSampling::ALL {
+        let tracer = SoftShadows {
+            light_sampling,
+            ..SoftShadows::default()
+        };
+        let a = whitted::render_with(&tracer, &with_ceiling_far, &settings, Progress::Quiet).film;
+        let b =
+            whitted::render_with(&tracer, &without_ceiling_far, &settings, Progress::Quiet).film;
+        let lit = b.pixels.iter().filter(|p| p.x > 0.01).count();
+        assert!(
+            lit > 100,
+            "{light_sampling:?}: the light must reach the sphere: {lit} lit pixels"
+        );
+        let speckles = a
+            .pixels
+            .iter()
+            .zip(&b.pixels)
+            .filter(|(pa, pb)| (**pa - **pb).abs().max_element() > 1e-6 * pb.max_element())
+            .count();
+        assert_eq!(
+            speckles, 0,
+            "{light_sampling:?}: pixels darkened by the ceiling the light is set in"
+        );
+    }
+}
