@@ -1090,6 +1090,24 @@ mod tests {
         assert!(!hard_scenes()[5].1.sampler().samples_by_area());
     }
 
+    /// A tiny light is sampled by area as long as area sampling's largest
+    /// density, `d³ / (A |z₀|)` at its farthest corner, is a finite f32,
+    /// and refused beyond. A 10⁻¹⁵ m square 1 km away has a density of
+    /// about 10³⁶ per steradian, within f32; a density computed with the
+    /// distance on the wrong side of the fraction, 10⁴², would refuse it.
+    #[test]
+    fn a_tiny_far_light_is_kept_while_its_area_density_is_finite() {
+        let tiny = Scene::flat(1e-15, 1e-15, Vec3A::new(0.0, 0.0, 1e3));
+        let sampler = SphericalRectangle::new(tiny.reference, &tiny.rectangle)
+            .expect("a density of 1e36 is a finite f32");
+        assert!(sampler.samples_by_area());
+        let sample = sampler.sample(Vec2::new(0.5, 0.5));
+        assert!((sample.pdf / 1e36 - 1.0).abs() < 1e-3, "{}", sample.pdf);
+        // A thousand times smaller in area: 10³⁹, beyond f32.
+        let tinier = Scene::flat(1e-15, 1e-18, Vec3A::new(0.0, 0.0, 1e3));
+        assert!(SphericalRectangle::new(tinier.reference, &tinier.rectangle).is_none());
+    }
+
     proptest! {
         #![proptest_config(crate::proptest_config!(512, 13))]
 
