@@ -34,22 +34,46 @@ pub fn offset_ray_origin(p: Vec3A, error: Vec3A, normal: Vec3A, direction: Vec3A
         offset = -offset;
     }
     let moved = p + offset;
-    let round_away = |value: f32, offset: f32| {
-        if offset > 0.0 {
-            value.next_up()
-        } else if offset < 0.0 {
-            value.next_down()
-        } else {
-            value
-        }
-    };
     Vec3A::new(
-        round_away(moved.x, offset.x),
-        round_away(moved.y, offset.y),
-        round_away(moved.z, offset.z),
+        one_ulp_towards(moved.x, offset.x),
+        one_ulp_towards(moved.y, offset.y),
+        one_ulp_towards(moved.z, offset.z),
     )
 }
 // ANCHOR_END: offset_ray_origin
+
+// ANCHOR: one_ulp_towards
+/// `value` stepped to the next `f32` up if `offset` is positive, down if it
+/// is negative, and left alone if it is zero: `f32::next_up`,
+/// `f32::next_down` or nothing, bit for bit.
+///
+/// Floats of one sign are ordered like their bit patterns, so for a finite
+/// non-zero value the next `f32` either way is the neighbouring pattern:
+/// one more is one step away from zero, the offset's way when the two have
+/// the same sign, and one less is one step towards zero. Choosing between
+/// them takes no branch on the offset's sign, which is as often positive
+/// as negative and so defeats the branch predictor (`next_up` and
+/// `next_down` would each test it, and then zero, infinity and NaN). The
+/// rare zero, infinite or NaN value still takes those two.
+#[inline]
+fn one_ulp_towards(value: f32, offset: f32) -> f32 {
+    let bits = value.to_bits();
+    // Finite and non-zero: a magnitude whose bits are 1 to f32::MAX's.
+    let finite_non_zero = (1..=f32::MAX.to_bits()).contains(&value.abs().to_bits());
+    if offset == 0.0 {
+        value
+    } else if finite_non_zero && !offset.is_nan() {
+        let same_sign = (bits ^ offset.to_bits()) >> 31 == 0;
+        f32::from_bits(if same_sign { bits + 1 } else { bits - 1 })
+    } else if offset > 0.0 {
+        value.next_up()
+    } else if offset < 0.0 {
+        value.next_down()
+    } else {
+        value
+    }
+}
+// ANCHOR_END: one_ulp_towards
 
 #[cfg(test)]
 mod tests {
@@ -72,6 +96,64 @@ mod tests {
         assert!(up.y > p.y + 1e-3);
         assert!(down.y < p.y - 1e-3);
         assert_eq!(up.x, p.x);
+    }
+
+    /// The bit trick is `next_up` / `next_down` exactly, on every kind of
+    /// float: zeros, subnormals, the ends of the normal range, powers of
+    /// two (where the spacing changes), infinities, NaN, and a spread of
+    /// ordinary values, with offsets of both signs, zero, infinite and NaN.
+    #[test]
+    fn one_ulp_towards_is_next_up_or_next_down() {
+        let reference = |value: f32, offset: f32| {
+            if offset > 0.0 {
+                value.next_up()
+            } else if offset < 0.0 {
+                value.next_down()
+            } else {
+                value
+            }
+        };
+        let mut values = vec![
+            0.0,
+            f32::from_bits(1),
+            f32::from_bits(0x007f_ffff),
+            f32::MIN_POSITIVE,
+            f32::EPSILON,
+            0.5,
+            1.0,
+            2.0,
+            1e-30,
+            1e30,
+            f32::MAX,
+            f32::INFINITY,
+            f32::NAN,
+        ];
+        values.extend((0..2000).map(|i| f32::from_bits(i * 2_147_483 + 12_345)));
+        values.extend((-40..=40).map(|i| i as f32 * 0.37));
+        let values: Vec<f32> = values.iter().flat_map(|&v| [v, -v]).collect();
+        let offsets = [
+            0.0,
+            -0.0,
+            f32::from_bits(1),
+            -f32::from_bits(1),
+            1e-3,
+            -1e-3,
+            f32::MAX,
+            -f32::MAX,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+        ];
+        for &value in &values {
+            for &offset in &offsets {
+                assert_eq!(
+                    one_ulp_towards(value, offset).to_bits(),
+                    reference(value, offset).to_bits(),
+                    "{value:e} ({:#x}) towards {offset:e}",
+                    value.to_bits()
+                );
+            }
+        }
     }
 
     #[test]
