@@ -50,6 +50,12 @@ impl Shape for Sphere {
             return None;
         }
         let c = f.length_squared() - r2;
+        // From outside (c > 0), moving away from the centre (b < 0), both
+        // roots are behind the origin: q below is negative and c / q too.
+        // Said first, it saves the square root and the division.
+        if c > 0.0 && b < 0.0 {
+            return None;
+        }
         let q = b + discriminant.sqrt().copysign(b);
         let (t0, t1) = {
             let (near, far) = (c / q, q);
@@ -210,6 +216,82 @@ mod tests {
         let side = hit_uv(&sphere, &Ray::new(Vec3A::new(0.0, 0.0, -5.0), Vec3A::Z));
         assert_relative_eq!(side.y, 0.5, epsilon = 1e-4);
         assert_relative_eq!(side.x, 0.75, epsilon = 1e-4);
+    }
+
+    /// The intersection as first written, without the early return for
+    /// a sphere behind the origin.
+    fn intersect_in_full(sphere: &Sphere, ray: &Ray, t_max: f32) -> Option<RayHit> {
+        let f = ray.origin - sphere.center;
+        let b = -f.dot(ray.direction);
+        let r2 = sphere.radius * sphere.radius;
+        let closest = f + b * ray.direction;
+        let discriminant = r2 - closest.length_squared();
+        if discriminant < 0.0 {
+            return None;
+        }
+        let c = f.length_squared() - r2;
+        let q = b + discriminant.sqrt().copysign(b);
+        let (near, far) = (c / q, q);
+        let (t0, t1) = if near <= far {
+            (near, far)
+        } else {
+            (far, near)
+        };
+        let t = if t0 > 0.0 { t0 } else { t1 };
+        (t > 0.0 && t < t_max).then_some(RayHit {
+            t,
+            params: Vec2::ZERO,
+        })
+    }
+
+    /// The early return for a sphere behind the origin changes no hit:
+    /// rays from outside, inside, on and tangent to spheres small, large
+    /// and far away, in directions towards, across and away from them,
+    /// with and without a limit, including the edge cases b = 0 (moving
+    /// across the centre's direction) and c = 0 (starting on the sphere).
+    #[test]
+    fn the_early_return_changes_no_hit() {
+        let mut rng = crate::sampling::PixelRng::for_pixel(11, 3, 5);
+        let mut random_unit = || {
+            let z = 2.0 * rng.uniform() - 1.0;
+            let phi = std::f32::consts::TAU * rng.uniform();
+            let r = (1.0 - z * z).max(0.0).sqrt();
+            Vec3A::new(r * phi.cos(), r * phi.sin(), z)
+        };
+        let spheres = [
+            Sphere::new(Vec3A::ZERO, 1.0),
+            Sphere::new(Vec3A::new(1e4, -1e4, 1e4), 1e-3),
+            Sphere::new(Vec3A::new(0.0, 0.0, 1e4), 1e3),
+            Sphere::new(Vec3A::new(-0.8, 1.0, 1.6), 1.0),
+        ];
+        let mut tested = 0;
+        for sphere in spheres {
+            let r = sphere.radius;
+            for _ in 0..20_000 {
+                // Origins at 0 to 3 radii from the centre, and exactly on it.
+                let distance = [0.0, 0.5, 1.0, 1.0 + 1e-6, 2.0, 3.0][tested % 6] * r;
+                let origin = sphere.center + distance * random_unit();
+                let mut directions = vec![random_unit()];
+                let to_centre = (sphere.center - origin).normalize_or_zero();
+                if to_centre != Vec3A::ZERO {
+                    // Straight away from the centre, and across it (b = 0).
+                    directions.push(-to_centre);
+                    directions.push(to_centre.any_orthonormal_vector());
+                }
+                for direction in directions {
+                    let ray = Ray::new(origin, direction);
+                    for t_max in [f32::INFINITY, r, 1e-3 * r] {
+                        assert_eq!(
+                            sphere.intersect(&ray, t_max),
+                            intersect_in_full(&sphere, &ray, t_max),
+                            "{sphere:?}, {ray:?}, t_max {t_max}"
+                        );
+                        tested += 1;
+                    }
+                }
+            }
+        }
+        assert!(tested > 200_000);
     }
 
     /// A ray starting exactly on the sphere: pointing out, the root at
