@@ -83,7 +83,12 @@ impl Tracer for SoftShadows {
     ) -> Vec3A {
         let scene = context.scene;
         let albedo = material.albedo_at(&scene.textures, point.uv);
-        let mut radiance = point_lights_radiance(point, material, albedo, context);
+        // Most of this chapter's scenes have area lights only: no call then.
+        let mut radiance = if scene.point_lights.is_empty() {
+            Vec3A::ZERO
+        } else {
+            point_lights_radiance(point, material, albedo, context)
+        };
         for light in &scene.rectangle_lights {
             radiance += self.rectangle_light(point, material, albedo, light, context);
         }
