@@ -105,7 +105,10 @@ impl Bounce {
             (weight != Vec3A::ZERO && throughput >= limits.min_throughput).then_some(throughput)
         };
         let mut children = [None; N];
-        if self.depth >= limits.max_depth {
+        // A surface that neither mirrors nor transmits (a diffuse floor,
+        // half the hits of a typical scene) spawns nothing: no weight is
+        // worth a ray, so there is nothing to rank or share out.
+        if self.depth >= limits.max_depth || weights.iter().all(|&w| w == Vec3A::ZERO) {
             return children;
         }
         // The branches worth a ray, heaviest first, as many as the budget
@@ -170,6 +173,107 @@ mod tests {
         // One channel above the cut-off is enough (tinted glass).
         let red = Vec3A::new(1.0, 0.0, 0.0);
         assert!(one(Bounce::camera(&limits), red, &limits).is_some());
+    }
+
+    /// `Bounce::branches` as first written, without the early return for
+    /// all-zero weights.
+    fn branches_in_full<const N: usize>(
+        bounce: Bounce,
+        weights: [Vec3A; N],
+        limits: &RayTreeLimits,
+    ) -> [Option<Bounce>; N] {
+        let worth = |weight: Vec3A| {
+            let throughput = (bounce.throughput * weight).max_element();
+            (weight != Vec3A::ZERO && throughput >= limits.min_throughput).then_some(throughput)
+        };
+        let mut children = [None; N];
+        if bounce.depth >= limits.max_depth {
+            return children;
+        }
+        let worths: [Option<f32>; N] = std::array::from_fn(|i| worth(weights[i]));
+        let mut order: [usize; N] = std::array::from_fn(|i| i);
+        let rank = |i: usize| worths[i].unwrap_or(-1.0);
+        order.sort_unstable_by(|&a, &b| rank(b).total_cmp(&rank(a)));
+        let traced = worths
+            .iter()
+            .flatten()
+            .count()
+            .min(bounce.rays_left as usize);
+        let traced = &order[..traced];
+        let spare = bounce.rays_left - traced.len() as u32;
+        let total: f64 = traced.iter().map(|&i| rank(i) as f64).sum();
+        let mut given = 0;
+        for &i in traced {
+            let share = ((spare as f64 * rank(i) as f64 / total) as u32).min(spare - given);
+            given += share;
+            children[i] = Some(Bounce {
+                depth: bounce.depth + 1,
+                throughput: bounce.throughput * weights[i],
+                rays_left: share,
+            });
+        }
+        if let Some(&heaviest) = traced.first()
+            && let Some(child) = &mut children[heaviest]
+        {
+            child.rays_left += spare - given;
+        }
+        children
+    }
+
+    /// The early return changes no branch: every pair of weights from zero,
+    /// negative zero, NaN, below and above the cut-off and tinted, at
+    /// depths below and at the limit, with budgets from none to plenty.
+    #[test]
+    fn the_early_return_for_zero_weights_changes_no_branch() {
+        let weights = [
+            Vec3A::ZERO,
+            Vec3A::splat(-0.0),
+            Vec3A::new(0.0, -0.0, 0.0),
+            Vec3A::splat(f32::NAN),
+            Vec3A::splat(1e-6),
+            Vec3A::splat(0.04),
+            Vec3A::new(1.0, 0.0, 0.0),
+            Vec3A::ONE,
+        ];
+        for limits in [RayTreeLimits::new(3), RayTreeLimits::depth_only(3)] {
+            for depth in [0, 2, 3] {
+                for rays_left in [0, 1, 2, 5, MAX_SECONDARY_RAYS] {
+                    for throughput in [Vec3A::ONE, Vec3A::splat(1e-3)] {
+                        let bounce = Bounce {
+                            depth,
+                            throughput,
+                            rays_left,
+                        };
+                        for &a in &weights {
+                            assert_eq!(
+                                bounce.branches([a], &limits),
+                                branches_in_full(bounce, [a], &limits)
+                            );
+                            for &b in &weights {
+                                let (new, old) = (
+                                    bounce.branches([a, b], &limits),
+                                    branches_in_full(bounce, [a, b], &limits),
+                                );
+                                // NaN throughputs compare unequal to
+                                // themselves: compare their bits.
+                                let bits = |c: [Option<Bounce>; 2]| {
+                                    c.map(|b| {
+                                        b.map(|b| {
+                                            (
+                                                b.depth,
+                                                b.rays_left,
+                                                b.throughput.to_array().map(f32::to_bits),
+                                            )
+                                        })
+                                    })
+                                };
+                                assert_eq!(bits(new), bits(old), "{bounce:?} {a} {b}");
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[test]
