@@ -107,4 +107,43 @@ mod tests {
             assert_no_self_hit(&plane, &geometry, -geometry.normal);
         }
     }
+
+    /// A tilted plane whose point is 3·10⁴ from the origin, hit both near
+    /// that point and near the origin, where the hit is the point plus an
+    /// in-plane offset of nearly the same size (the sum cancels, and its
+    /// rounding is that of the large terms). The bound holds there (each
+    /// hit lies within it of the true plane, measured in f64) and is tight
+    /// (under 64 ulps of the largest coordinate involved).
+    #[test]
+    fn the_error_bound_holds_near_and_far_from_the_planes_point() {
+        let point = Vec3A::new(1.0e4, 2.0e4, -3.0e4);
+        let plane = Plane::new(point, Vec3A::new(0.2, 1.0, 0.7).normalize());
+        let n = plane.frame.normal.as_dvec3();
+        let (along_u, along_v) = (plane.frame.tangent, plane.frame.bitangent);
+        // The plane's point nearest the origin.
+        let nearest_origin = point.dot(plane.frame.normal) * plane.frame.normal;
+        let ulp = point.abs().max_element() as f64 * f32::EPSILON as f64;
+        for base in [point, nearest_origin] {
+            for i in 0..8 {
+                for j in 0..8 {
+                    let target = base + (i as f32 - 3.5) * along_u + (j as f32 - 3.3) * along_v;
+                    let origin = target + Vec3A::new(-7.0, 11.0, 5.0);
+                    let ray = Ray::new(origin, (target - origin).normalize());
+                    let hit = plane.intersect(&ray, f32::INFINITY).expect("hits");
+                    let geometry = plane.surface(&ray, hit);
+                    let distance = (geometry.point.as_dvec3() - point.as_dvec3()).dot(n).abs();
+                    let bound = n.abs().dot(geometry.error.as_dvec3());
+                    assert!(
+                        distance <= bound,
+                        "off the plane by {distance}, bound {bound}"
+                    );
+                    assert!(
+                        geometry.error.max_element() as f64 <= 64.0 * ulp,
+                        "{:?}",
+                        geometry.error
+                    );
+                }
+            }
+        }
+    }
 }

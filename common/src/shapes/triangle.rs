@@ -295,4 +295,52 @@ mod tests {
         ));
         assert_eq!(positive.axes, [0, 1, 2]);
     }
+
+    /// The hit point from the barycentric coordinates lies within its error
+    /// bound of the triangle's plane (measured in f64), and the bound is
+    /// tight (under 64 ulps of the largest coordinate), for a triangle at
+    /// the origin and one 3·10⁴ from it.
+    #[test]
+    fn the_hit_point_lies_within_its_error_bound_of_the_plane() {
+        for offset in [Vec3A::ZERO, Vec3A::new(1.0e4, 2.0e4, -3.0e4)] {
+            let [v0, v1, v2] = [
+                Vec3A::new(0.0, 0.0, 0.0),
+                Vec3A::new(3.0, 1.0, 0.5),
+                Vec3A::new(-0.5, 2.0, 1.5),
+            ]
+            .map(|v| v + offset);
+            let triangle = Triangle::new(v0, v1, v2);
+            let n = (v1.as_dvec3() - v0.as_dvec3())
+                .cross(v2.as_dvec3() - v0.as_dvec3())
+                .normalize();
+            let scale = v0.abs().max(v1.abs()).max(v2.abs()).max_element().max(1.0);
+            let ulp = scale as f64 * f32::EPSILON as f64;
+            for i in 1..8 {
+                for j in 1..(8 - i) {
+                    let (b1, b2) = (i as f32 / 8.0, j as f32 / 8.0 + 0.01);
+                    let target = v0 + b1 * (v1 - v0) + b2 * (v2 - v0);
+                    let origin = target + Vec3A::new(-1.0, 2.0, 3.0);
+                    let ray = Ray::new(origin, (target - origin).normalize());
+                    let hit = triangle.intersect(&ray, f32::INFINITY).expect("hits");
+                    let geometry = triangle.surface(&ray, hit);
+                    let distance = (geometry.point.as_dvec3() - v0.as_dvec3()).dot(n).abs();
+                    let bound = n.abs().dot(geometry.error.as_dvec3());
+                    assert!(
+                        distance <= bound,
+                        "off the plane by {distance}, bound {bound}"
+                    );
+                    assert!(
+                        (geometry.point - target).length() <= 1e-5 * (scale + 1.0),
+                        "{} against {target}",
+                        geometry.point
+                    );
+                    assert!(
+                        geometry.error.max_element() as f64 <= 64.0 * ulp,
+                        "{:?}",
+                        geometry.error
+                    );
+                }
+            }
+        }
+    }
 }
