@@ -228,14 +228,21 @@ mod tests {
     /// the determinant).
     #[test]
     fn a_ray_starting_on_the_triangle_does_not_hit_its_start() {
-        let triangle = Triangle::new(Vec3A::ZERO, Vec3A::X, Vec3A::Y);
-        for direction in [Vec3A::Z, -Vec3A::Z] {
-            let ray = Ray::new(Vec3A::new(0.25, 0.25, 0.0), direction);
-            assert_eq!(
-                triangle.intersect(&ray, f32::INFINITY),
-                None,
-                "{direction:?}"
-            );
+        // Both windings, so that each sign of the determinant is met
+        // whichever way the ray points.
+        for triangle in [
+            Triangle::new(Vec3A::ZERO, Vec3A::X, Vec3A::Y),
+            Triangle::new(Vec3A::ZERO, Vec3A::Y, Vec3A::X),
+        ] {
+            for direction in [Vec3A::Z, -Vec3A::Z, Vec3A::new(0.3, -0.2, 1.0).normalize()] {
+                let ray = Ray::new(Vec3A::new(0.25, 0.25, 0.0), direction);
+                assert_eq!(
+                    triangle.intersect(&ray, f32::INFINITY),
+                    None,
+                    "{direction:?}, {:?}",
+                    triangle.vertices
+                );
+            }
         }
     }
 
