@@ -11,6 +11,37 @@ fn scene_from(text: &str) -> Scene {
     Scene::parse(text, Path::new("inline.toml")).unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// Renders `with` and `without` (the same scene but for the surface the
+/// light is set in) by every light-sampling strategy, and checks that the
+/// light reaches more than `min_lit` pixels and that the surface darkens
+/// none of them.
+fn assert_the_surface_blocks_nothing(with: &Scene, without: &Scene, min_lit: usize) {
+    let settings = with.settings;
+    for light_sampling in LightSampling::ALL {
+        let tracer = SoftShadows {
+            light_sampling,
+            ..SoftShadows::default()
+        };
+        let a = whitted::render_with(&tracer, with, &settings, Progress::Quiet).film;
+        let b = whitted::render_with(&tracer, without, &settings, Progress::Quiet).film;
+        let lit = b.pixels.iter().filter(|p| p.x > 0.01).count();
+        assert!(
+            lit > min_lit,
+            "{light_sampling:?}: the light must reach the scene: {lit} lit pixels"
+        );
+        let speckles = a
+            .pixels
+            .iter()
+            .zip(&b.pixels)
+            .filter(|(pa, pb)| (**pa - **pb).abs().max_element() > 1e-6 * pb.max_element())
+            .count();
+        assert_eq!(
+            speckles, 0,
+            "{light_sampling:?}: pixels darkened by the surface the light is set in"
+        );
+    }
+}
+
 /// A rectangle light set flush into a ceiling plane, over a floor and a
 /// sphere. Every light sample lies on the ceiling, so each shadow ray ends
 /// exactly on it; the ceiling is lit at a cosine of zero and must block
@@ -55,30 +86,7 @@ radiance = 5
     let with_ceiling = scene_from(text);
     let mut without_ceiling = with_ceiling.clone();
     without_ceiling.planes.truncate(1);
-    let settings = with_ceiling.settings;
-    for light_sampling in LightSampling::ALL {
-        let tracer = SoftShadows {
-            light_sampling,
-            ..SoftShadows::default()
-        };
-        let a = whitted::render_with(&tracer, &with_ceiling, &settings, Progress::Quiet).film;
-        let b = whitted::render_with(&tracer, &without_ceiling, &settings, Progress::Quiet).film;
-        let lit = b.pixels.iter().filter(|p| p.x > 0.01).count();
-        assert!(
-            lit > 300,
-            "{light_sampling:?}: the light must reach the floor: {lit} lit pixels"
-        );
-        let speckles = a
-            .pixels
-            .iter()
-            .zip(&b.pixels)
-            .filter(|(pa, pb)| (**pa - **pb).abs().max_element() > 1e-6 * pb.max_element())
-            .count();
-        assert_eq!(
-            speckles, 0,
-            "{light_sampling:?}: pixels darkened by the ceiling"
-        );
-    }
+    assert_the_surface_blocks_nothing(&with_ceiling, &without_ceiling, 300);
 }
 
 /// A light that reaches no point changes nothing: with a second rectangle
@@ -162,32 +170,8 @@ edge_u = [1.0, 0.0, 0.0]
 edge_v = [0.0, 0.21, 0.7]
 radiance = 5
 "#;
-    let with_ceiling_far = scene_from(text);
-    let mut without_ceiling_far = with_ceiling_far.clone();
-    without_ceiling_far.planes.clear();
-    let settings = with_ceiling_far.settings;
-    for light_sampling in LightSampling::ALL {
-        let tracer = SoftShadows {
-            light_sampling,
-            ..SoftShadows::default()
-        };
-        let a = whitted::render_with(&tracer, &with_ceiling_far, &settings, Progress::Quiet).film;
-        let b =
-            whitted::render_with(&tracer, &without_ceiling_far, &settings, Progress::Quiet).film;
-        let lit = b.pixels.iter().filter(|p| p.x > 0.01).count();
-        assert!(
-            lit > 100,
-            "{light_sampling:?}: the light must reach the sphere: {lit} lit pixels"
-        );
-        let speckles = a
-            .pixels
-            .iter()
-            .zip(&b.pixels)
-            .filter(|(pa, pb)| (**pa - **pb).abs().max_element() > 1e-6 * pb.max_element())
-            .count();
-        assert_eq!(
-            speckles, 0,
-            "{light_sampling:?}: pixels darkened by the ceiling the light is set in"
-        );
-    }
+    let with_ceiling = scene_from(text);
+    let mut without_ceiling = with_ceiling.clone();
+    without_ceiling.planes.clear();
+    assert_the_surface_blocks_nothing(&with_ceiling, &without_ceiling, 100);
 }
