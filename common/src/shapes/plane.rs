@@ -137,6 +137,10 @@ mod tests {
                         distance <= bound,
                         "off the plane by {distance}, bound {bound}"
                     );
+                    // ... and it is the point the ray hit, not another one
+                    // of the plane.
+                    let miss = (geometry.point - target).length() as f64;
+                    assert!(miss <= 64.0 * ulp, "{} against {target}", geometry.point);
                     assert!(
                         geometry.error.max_element() as f64 <= 64.0 * ulp,
                         "{:?}",

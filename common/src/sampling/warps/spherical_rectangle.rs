@@ -1117,7 +1117,13 @@ mod tests {
         #[test]
         fn round_trips(scene in scenes(), u in 0.0f32..1.0, v in 0.0f32..1.0) {
             let sampler = scene.sampler();
-            prop_assert!(sampler.view.local.condition() <= 2.0 + 1e-12);
+            // The view's conditioning, computed here rather than by
+            // `condition`, which chooses the view: choosing either edge as x
+            // keeps it at most 2.
+            let local = sampler.view.local;
+            let x = local.x0.abs().max(local.x1.abs());
+            let condition = 1.0 + x * x / (local.z0 * local.z0 + local.y0 * local.y0);
+            prop_assert!(condition <= 2.0 + 1e-12, "condition {condition}");
             let u = Vec2::new(u, v);
             if !sampler.samples_by_area() {
                 let (x, y) = sampler.warp(u.x as f64, u.y as f64);
