@@ -150,4 +150,34 @@ mod tests {
             }
         }
     }
+
+    /// A plane near the origin hit by rays from 10⁴ away: there the ray's
+    /// own hit point, `origin + t d`, is off the plane by the rounding of
+    /// `t` and of the far origin, about a millimetre, far more than the
+    /// hit's coordinates explain. Projecting it onto the plane removes
+    /// that: the surface point lies within its bound (a few ulps of the
+    /// plane's own coordinates) of the true plane.
+    #[test]
+    fn a_hit_from_far_away_is_projected_onto_the_plane() {
+        let point = Vec3A::new(0.3, -0.2, 0.1);
+        let plane = Plane::new(point, Vec3A::new(0.2, 1.0, 0.7).normalize());
+        let n = plane.frame.normal.as_dvec3();
+        let (along_u, along_v) = (plane.frame.tangent, plane.frame.bitangent);
+        for i in 0..8 {
+            for j in 0..8 {
+                let target = point + (i as f32 - 3.5) * along_u + (j as f32 - 3.3) * along_v;
+                let origin = target + Vec3A::new(-0.3, 1.0, 0.4).normalize() * 1e4;
+                let ray = Ray::new(origin, (target - origin).normalize());
+                let hit = plane.intersect(&ray, f32::INFINITY).expect("hits");
+                let geometry = plane.surface(&ray, hit);
+                let distance = (geometry.point.as_dvec3() - point.as_dvec3()).dot(n).abs();
+                let bound = n.abs().dot(geometry.error.as_dvec3());
+                assert!(
+                    distance <= bound,
+                    "off the plane by {distance}, bound {bound}"
+                );
+                assert!(geometry.error.max_element() < 1e-5, "{:?}", geometry.error);
+            }
+        }
+    }
 }
