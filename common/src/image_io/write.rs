@@ -109,13 +109,22 @@ fn encode_into<W: Write + Seek>(
             super::png::encode_rgb8_png(writer, width, height, &rgb)
         }
         ImageFormat::Exr => {
-            use exr::prelude::{Image, SpecificChannels, WritableImage};
+            use exr::prelude::{Encoding, Image, LineOrder, SpecificChannels, WritableImage};
             let row = width as usize;
             let channels = SpecificChannels::rgb(|position: exr::math::Vec2<usize>| {
                 let pixel = pixels[position.y() * row + position.x()];
                 (pixel.x, pixel.y, pixel.z)
             });
-            Image::from_channels((width as usize, height as usize), channels)
+            // exr's fast default leaves the line order unspecified, so that
+            // its threads write each compressed block as it is done: the
+            // blocks' order, and the offset table, then depend on timing and
+            // the thread count. In increasing order the file's bytes depend
+            // on the pixels alone.
+            let encoding = Encoding {
+                line_order: LineOrder::Increasing,
+                ..Encoding::FAST_LOSSLESS
+            };
+            Image::from_encoded_channels((width as usize, height as usize), encoding, channels)
                 .write()
                 .to_buffered(writer)
                 .map_err(|e| format!("cannot encode the image: {e}"))
@@ -255,6 +264,32 @@ mod tests {
             "a temporary was left behind"
         );
         fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// The same pixels give the same EXR bytes whatever the thread count:
+    /// encoded on 1 thread and, ten times, on 4, for an image of many
+    /// blocks. (With exr's unspecified line order the blocks were written
+    /// in the order the threads finished them.)
+    #[test]
+    fn exr_bytes_do_not_depend_on_the_thread_count() {
+        let (width, height) = (256, 256);
+        let pixels: Vec<Vec3A> = (0..width * height)
+            .map(|i| Vec3A::new((i % 251) as f32, (i % 13) as f32 * 0.5, (i / 7 % 97) as f32))
+            .collect();
+        let encode_on = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| encode_linear_image(width, height, &pixels, ImageFormat::Exr).unwrap())
+        };
+        let one_thread = encode_on(1);
+        for attempt in 0..10 {
+            assert!(
+                encode_on(4) == one_thread,
+                "attempt {attempt}: the bytes differ"
+            );
+        }
     }
 
     #[test]
