@@ -93,6 +93,26 @@ pub(crate) mod test_support {
     //! Helpers shared by the shapes' hard-case tests.
     use super::*;
 
+    /// Asserts that `geometry.point` lies within its error bound of the
+    /// plane through `on_plane` with unit normal `normal`, the distance
+    /// measured in f64: the bound's component along the normal,
+    /// `|n| · error`, must cover the point's rounding off the plane.
+    pub fn assert_within_bound_of_plane(
+        geometry: &SurfaceGeometry,
+        on_plane: Vec3A,
+        normal: glam::DVec3,
+    ) {
+        let distance = (geometry.point.as_dvec3() - on_plane.as_dvec3())
+            .dot(normal)
+            .abs();
+        let bound = normal.abs().dot(geometry.error.as_dvec3());
+        assert!(
+            distance <= bound,
+            "{}: off the plane by {distance}, bound {bound}",
+            geometry.point
+        );
+    }
+
     /// Spawns rays from `geometry` in many directions on the side of
     /// `normal_side` and asserts that none of them hits `shape` again.
     pub fn assert_no_self_hit(shape: &impl Shape, geometry: &SurfaceGeometry, normal_side: Vec3A) {

@@ -67,7 +67,7 @@ impl Shape for Plane {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shapes::test_support::assert_no_self_hit;
+    use crate::shapes::test_support::{assert_no_self_hit, assert_within_bound_of_plane};
     use approx::assert_relative_eq;
 
     #[test]
@@ -131,12 +131,7 @@ mod tests {
                     let ray = Ray::new(origin, (target - origin).normalize());
                     let hit = plane.intersect(&ray, f32::INFINITY).expect("hits");
                     let geometry = plane.surface(&ray, hit);
-                    let distance = (geometry.point.as_dvec3() - point.as_dvec3()).dot(n).abs();
-                    let bound = n.abs().dot(geometry.error.as_dvec3());
-                    assert!(
-                        distance <= bound,
-                        "off the plane by {distance}, bound {bound}"
-                    );
+                    assert_within_bound_of_plane(&geometry, point, n);
                     // ... and it is the point the ray hit, not another one
                     // of the plane.
                     let miss = (geometry.point - target).length() as f64;
@@ -170,12 +165,7 @@ mod tests {
                 let ray = Ray::new(origin, (target - origin).normalize());
                 let hit = plane.intersect(&ray, f32::INFINITY).expect("hits");
                 let geometry = plane.surface(&ray, hit);
-                let distance = (geometry.point.as_dvec3() - point.as_dvec3()).dot(n).abs();
-                let bound = n.abs().dot(geometry.error.as_dvec3());
-                assert!(
-                    distance <= bound,
-                    "off the plane by {distance}, bound {bound}"
-                );
+                assert_within_bound_of_plane(&geometry, point, n);
                 assert!(geometry.error.max_element() < 1e-5, "{:?}", geometry.error);
             }
         }

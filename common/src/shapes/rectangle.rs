@@ -88,7 +88,7 @@ impl Shape for Rectangle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shapes::test_support::assert_no_self_hit;
+    use crate::shapes::test_support::{assert_no_self_hit, assert_within_bound_of_plane};
     use approx::assert_relative_eq;
 
     fn unit_square() -> Rectangle {
@@ -159,12 +159,7 @@ mod tests {
                     let ray = Ray::new(origin, (target - origin).normalize());
                     let hit = rectangle.intersect(&ray, f32::INFINITY).expect("hits");
                     let geometry = rectangle.surface(&ray, hit);
-                    let distance = (geometry.point.as_dvec3() - corner.as_dvec3()).dot(n).abs();
-                    let bound = n.abs().dot(geometry.error.as_dvec3());
-                    assert!(
-                        distance <= bound,
-                        "off the plane by {distance}, bound {bound}"
-                    );
+                    assert_within_bound_of_plane(&geometry, corner, n);
                     let ulp = scale as f64 * f32::EPSILON as f64;
                     assert!(
                         geometry.error.max_element() as f64 <= 64.0 * ulp,

@@ -149,7 +149,7 @@ impl Shape for Triangle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shapes::test_support::assert_no_self_hit;
+    use crate::shapes::test_support::{assert_no_self_hit, assert_within_bound_of_plane};
     use approx::assert_relative_eq;
     use rand::Rng;
     use rand_pcg::Pcg32;
@@ -330,12 +330,7 @@ mod tests {
                     let ray = Ray::new(origin, (target - origin).normalize());
                     let hit = triangle.intersect(&ray, f32::INFINITY).expect("hits");
                     let geometry = triangle.surface(&ray, hit);
-                    let distance = (geometry.point.as_dvec3() - v0.as_dvec3()).dot(n).abs();
-                    let bound = n.abs().dot(geometry.error.as_dvec3());
-                    assert!(
-                        distance <= bound,
-                        "off the plane by {distance}, bound {bound}"
-                    );
+                    assert_within_bound_of_plane(&geometry, v0, n);
                     assert!(
                         (geometry.point - target).length() <= 1e-5 * (scale + 1.0),
                         "{} against {target}",
