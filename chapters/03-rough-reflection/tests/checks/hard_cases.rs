@@ -8,6 +8,7 @@
 //! black (the estimator's failure for sharp lobes: it has no direction near
 //! the axis to weigh), never NaN.
 
+use crate::support::scene_file;
 use common::check::snapshot_settings;
 use common::render::{Progress, RenderSettings};
 use common::scene::Scene;
@@ -16,8 +17,7 @@ use std::path::Path;
 
 #[test]
 fn the_2005_estimator_split_at_a_sharp_lobe_gives_black_not_nan() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/whitted.toml");
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
+    let (_, text) = scene_file("whitted.toml");
     let sharp = text.replace("mirror = 0.85", "mirror = 0.85\nmirror_exponent = 1e6");
     let scene =
         Scene::parse(&sharp, Path::new("whitted-sharp.toml")).unwrap_or_else(|e| panic!("{e}"));

@@ -18,3 +18,4 @@ mod hard_cases;
 mod ray_counts;
 mod reference;
 mod snapshots;
+mod support;

@@ -7,26 +7,15 @@
 //! (no ray), and the tree below them. The counts must agree to 1%; a lobe
 //! that cast its rays without counting them would report none.
 
+use crate::support::{scene_file, with_sharp_lobes};
 use common::check::snapshot_settings;
 use common::render::{Progress, RenderSettings};
-use common::scene::Scene;
 use rough_reflection::RoughReflection;
-use std::path::Path;
 
 #[test]
 fn sharp_lobes_count_as_many_rays_as_chapter_1s_mirror_and_glass() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/whitted.toml");
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
-    let perfect = Scene::parse(&text, &path).unwrap_or_else(|e| panic!("{e}"));
-    let rough_text = text
-        .replace("mirror = 0.85", "mirror = 0.85\nmirror_exponent = 1e6")
-        .replace(
-            "fresnel = true",
-            "fresnel = true\nmirror_exponent = 1e6\ntransmission_exponent = 1e6",
-        );
-    let rough = Scene::parse(&rough_text, Path::new("whitted-rough.toml"))
-        .unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(rough.required_chapter(), 3, "the lobes must be rough");
+    let (perfect, text) = scene_file("whitted.toml");
+    let rough = with_sharp_lobes(&text);
     let settings = RenderSettings {
         width: 64,
         height: 48,

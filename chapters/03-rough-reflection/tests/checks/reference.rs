@@ -11,21 +11,13 @@
 //! Regenerate the references with
 //! `DRT_WRITE_REFERENCES=1 cargo test -p rough-reflection --test checks reference::`.
 
+use crate::support::{scene_file, with_sharp_lobes};
 use common::check::{assert_batches_match_reference, reference_test_settings};
 use common::render::Progress;
 use common::render::RenderSettings;
 use common::scene::Scene;
 use rough_reflection::{GlossRays, RoughReflection};
 use std::path::Path;
-
-fn scene_file(name: &str) -> (Scene, String) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../scenes")
-        .join(name);
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
-    let scene = Scene::parse(&text, &path).unwrap_or_else(|e| panic!("{e}"));
-    (scene, text)
-}
 
 fn check(
     name: &str,
@@ -84,15 +76,7 @@ fn sharp_lobes_converge_to_chapter_1s_mirror_and_glass() {
     let text = text.replace("fov = 38", "fov = 17");
     let perfect =
         Scene::parse(&text, Path::new("whitted-close.toml")).unwrap_or_else(|e| panic!("{e}"));
-    let rough_text = text
-        .replace("mirror = 0.85", "mirror = 0.85\nmirror_exponent = 1e6")
-        .replace(
-            "fresnel = true",
-            "fresnel = true\nmirror_exponent = 1e6\ntransmission_exponent = 1e6",
-        );
-    let rough = Scene::parse(&rough_text, Path::new("whitted-rough.toml"))
-        .unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(rough.required_chapter(), 3, "the lobes must be rough");
+    let rough = with_sharp_lobes(&text);
     let reference = |batch: &RenderSettings| whitted::render(&perfect, batch, Progress::Quiet).film;
     check(
         "whitted-sharp-limit",
