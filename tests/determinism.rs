@@ -82,6 +82,12 @@ fn one_and_two_threads_agree(name: &str, file: &str) {
             spp: 4,
             sampler,
             seed: 1234,
+            // Chapter 3's split estimator casts 4 rays at every rough hit,
+            // so its cost grows as 4 to the power of the depth: depth 4
+            // still takes every kind of path through the recursion (rough
+            // mirror to rough glass and out), at about a tenth of the time
+            // of rough-reflection.toml's 6.
+            max_depth: scene.settings.max_depth.min(4),
             ..scene.settings
         };
         let mut renders: Vec<(String, Box<dyn Fn() -> Render + Send + Sync + '_>)> = Vec::new();
