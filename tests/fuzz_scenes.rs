@@ -17,12 +17,14 @@
 //! ```
 //!
 //! A failure prints the seed and iteration of each bad mutant and the
-//! mutant's first bytes.
+//! mutant's first bytes. Every mutant has its own generator, seeded from
+//! those two numbers, so the mutants are checked in parallel.
 
 use common::render::{Progress, RenderSettings};
 use common::scene::{MAX_SCENE_FILE_BYTES, Scene, read_bounded};
-use rand::Rng;
+use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg32;
+use rayon::prelude::*;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -219,35 +221,48 @@ fn mutated_scenes_load_or_fail_cleanly_and_render_finite() {
     let iterations = environment("FUZZ_ITERATIONS", DEFAULT_ITERATIONS);
     let seed = environment("FUZZ_SEED", 1);
     let corpus = corpus();
-    let mut rng = Pcg32::new(seed, 0xda3e_39cb_94b9_5bdb);
+    // Each mutant draws from its own generator, seeded from the seed and its
+    // iteration: the mutants are checked side by side on every core, and a
+    // failure's seed and iteration name its mutant on their own.
+    let outcomes: Vec<(Duration, Result<bool, String>)> = (0..iterations)
+        .into_par_iter()
+        .map(|iteration| {
+            let mut rng = Pcg32::seed_from_u64(seed.rotate_left(40) ^ iteration);
+            let (path, text) = pick(&mut rng, &corpus);
+            let mut bytes = text.clone().into_bytes();
+            for _ in 0..1 + rng.next_u32() % 3 {
+                mutate(&mut rng, &mut bytes);
+            }
+            let start = Instant::now();
+            let result = check(&bytes, path);
+            let elapsed = start.elapsed();
+            let result = result
+                .and_then(|ok| {
+                    if elapsed > MAX_MUTANT_TIME {
+                        Err(format!("it took {elapsed:?}"))
+                    } else {
+                        Ok(ok)
+                    }
+                })
+                .map_err(|problem| {
+                    format!(
+                        "seed {seed}, iteration {iteration}, from {}: {problem}\n{}",
+                        path.display(),
+                        String::from_utf8_lossy(&bytes[..bytes.len().min(400)])
+                    )
+                });
+            (elapsed, result)
+        })
+        .collect();
     let (mut rendered, mut refused) = (0u64, 0u64);
     let mut slowest = Duration::ZERO;
     let mut failures = Vec::new();
-    for iteration in 0..iterations {
-        let (path, text) = pick(&mut rng, &corpus);
-        let mut bytes = text.clone().into_bytes();
-        for _ in 0..1 + rng.next_u32() % 3 {
-            mutate(&mut rng, &mut bytes);
-        }
-        let start = Instant::now();
-        let result = check(&bytes, path);
-        let elapsed = start.elapsed();
+    for (elapsed, result) in outcomes {
         slowest = slowest.max(elapsed);
-        let result = result.and_then(|ok| {
-            if elapsed > MAX_MUTANT_TIME {
-                Err(format!("it took {elapsed:?}"))
-            } else {
-                Ok(ok)
-            }
-        });
         match result {
             Ok(true) => rendered += 1,
             Ok(false) => refused += 1,
-            Err(problem) if failures.len() < 10 => failures.push(format!(
-                "seed {seed}, iteration {iteration}, from {}: {problem}\n{}",
-                path.display(),
-                String::from_utf8_lossy(&bytes[..bytes.len().min(400)])
-            )),
+            Err(failure) if failures.len() < 10 => failures.push(failure),
             Err(_) => {}
         }
     }
