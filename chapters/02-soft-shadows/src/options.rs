@@ -54,17 +54,20 @@ impl Strategy for SoftShadowFlags {
     /// The light sampling and the estimator, as the summary line names them.
     fn strategy(&self, settings: &RenderSettings) -> Option<String> {
         let choices = self.choices(settings);
-        let estimator = match choices.shadow_rays {
-            None => "one shadow ray per camera sample".to_string(),
+        // In the flags' own words, and the ray count only where it is not
+        // the default one per camera sample, so that the summary stays a
+        // short line even when chapter 5 adds every later chapter's choice.
+        let light = format!(
+            "light: {}",
+            choices.light_sampling.unwrap_or_default().name()
+        );
+        Some(match choices.shadow_rays {
+            None => light,
             Some(rays) => format!(
-                "{rays} shadow rays per point, {}",
+                "{light}, {rays} shadow rays per point, {}",
                 choices.shadow_jitter.unwrap_or_default().name()
             ),
-        };
-        Some(format!(
-            "{} light sampling, {estimator}",
-            choices.light_sampling.unwrap_or_default().name()
-        ))
+        })
     }
 }
 
@@ -76,10 +79,7 @@ mod tests {
     fn the_flags_name_the_strategy_they_select() {
         let settings = RenderSettings::default();
         let default = SoftShadowFlags::default().strategy(&settings).unwrap();
-        assert_eq!(
-            default,
-            "adaptive light sampling, one shadow ray per camera sample"
-        );
+        assert_eq!(default, "light: adaptive");
         let project = SoftShadowFlags {
             light_sampling: Some(LightSampling::Area),
             shadow_rays: Some(16),
@@ -87,7 +87,7 @@ mod tests {
         };
         assert_eq!(
             project.strategy(&settings).unwrap(),
-            "area light sampling, 16 shadow rays per point, constant_jitter"
+            "light: area, 16 shadow rays per point, constant_jitter"
         );
     }
 

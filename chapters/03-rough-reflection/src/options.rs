@@ -52,15 +52,12 @@ impl Strategy for RoughReflectionFlags {
     /// Chapter 2's strategy and the gloss estimator, as the summary names them.
     fn strategy(&self, settings: &RenderSettings) -> Option<String> {
         let choices = self.choices(settings);
-        let rays = match choices.rays {
-            None => "one gloss ray per camera sample".to_string(),
-            Some(rays) => format!("{rays} gloss rays per rough hit"),
-        };
         let soft_shadows = self.soft_shadows.strategy(settings).unwrap_or_default();
-        Some(format!(
-            "{soft_shadows}; {} gloss estimator, {rays}",
-            choices.estimator.unwrap_or_default().name()
-        ))
+        let gloss = format!("gloss: {}", choices.estimator.unwrap_or_default().name());
+        Some(match choices.rays {
+            None => format!("{soft_shadows}; {gloss}"),
+            Some(rays) => format!("{soft_shadows}; {gloss}, {rays} rays per rough hit"),
+        })
     }
 }
 
@@ -117,7 +114,7 @@ mod tests {
         assert_eq!(mixed.gloss_rays, GlossRays::Split { strata_per_axis: 4 });
         let summary = flags.strategy(&scene).unwrap();
         assert!(
-            summary.ends_with("uniform gloss estimator, 16 gloss rays per rough hit"),
+            summary.ends_with("gloss: uniform, 16 rays per rough hit"),
             "{summary}"
         );
     }

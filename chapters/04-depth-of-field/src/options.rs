@@ -96,9 +96,9 @@ impl Strategy for DepthOfFieldFlags {
                     .lens_sampler
                     .or(settings.sampler_overrides.lens)
                     .unwrap_or(settings.sampler);
-                format!("lens points from the {kind} sampler")
+                format!("lens: {kind} sampler")
             }
-            Some(samples) => format!("{samples} lens positions per pixel"),
+            Some(samples) => format!("lens: {samples} positions per pixel"),
         };
         let rough = self.rough_reflection.strategy(settings).unwrap_or_default();
         Some(format!("{rough}; {lens}"))

@@ -63,14 +63,13 @@ impl Strategy for MotionBlurFlags {
     fn strategy(&self, settings: &RenderSettings) -> Option<String> {
         let choices = self.choices(settings);
         let previous = self.depth_of_field.strategy(settings).unwrap_or_default();
-        let instants = match choices.time_samples {
-            Some(samples) if samples != settings.spp => format!("{samples} instants per pixel"),
-            _ => "one instant per sample".to_string(),
-        };
-        Some(format!(
-            "{previous}; {} time, {instants}",
-            choices.time_scheme.unwrap_or_default().name()
-        ))
+        let time = format!("time: {}", choices.time_scheme.unwrap_or_default().name());
+        Some(match choices.time_samples {
+            Some(samples) if samples != settings.spp => {
+                format!("{previous}; {time}, {samples} instants per pixel")
+            }
+            _ => format!("{previous}; {time}"),
+        })
     }
 }
 

@@ -12,9 +12,9 @@ use std::time::Duration;
 /// summary names what actually ran without the shared code knowing any
 /// chapter's tracer.
 pub trait Strategy {
-    /// The strategy in a few words (chapter 2: "solid_angle light sampling,
-    /// one shadow ray per camera sample"), or `None` for a chapter that
-    /// offers no choice.
+    /// The strategy in a few words, in the flags' terms (chapter 2:
+    /// "light: solid_angle"), or `None` for a chapter that offers no
+    /// choice.
     fn strategy(&self, settings: &RenderSettings) -> Option<String>;
 }
 
@@ -105,7 +105,7 @@ mod tests {
         let summary = Summary {
             chapter: "soft-shadows",
             settings: &settings,
-            strategy: Some("area light sampling"),
+            strategy: Some("light: area"),
             threads: 2,
             elapsed: Duration::from_secs(2),
             render: &render,
@@ -114,7 +114,7 @@ mod tests {
         let short = summary.line(false);
         assert_eq!(
             short,
-            "soft-shadows: 320x240 at 16 spp (fixed_pattern sampler; area light sampling) \
+            "soft-shadows: 320x240 at 16 spp (fixed_pattern sampler; light: area) \
              on 2 threads in 2.000 s, 2.00 Mrays/s; wrote out.png"
         );
         let long = summary.line(true);
