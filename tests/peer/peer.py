@@ -174,6 +174,25 @@ def chapter_binary(description):
     return "depth-of-field" if lens_fields & set(description["camera"]) else "soft-shadows"
 
 
+def machine():
+    """The CPU and its widest vector extension, from /proc/cpuinfo: Mitsuba's
+    LLVM backend compiles its kernels for the host's vector width (8 floats
+    with AVX2, 16 with AVX-512) while our renderer is scalar code for any
+    x86-64, so the ratio depends on the machine as well as on its load."""
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as cpuinfo:
+            text = cpuinfo.read()
+    except OSError:
+        return "CPU unknown."
+    model = next(
+        (line.split(":", 1)[1].strip() for line in text.splitlines() if line.startswith("model name")),
+        "unknown",
+    )
+    flags = next((line.split(":", 1)[1].split() for line in text.splitlines() if line.startswith("flags")), [])
+    widest = next((name for name in ("avx512f", "avx2", "avx", "sse4_2") if name in flags), "sse2")
+    return f"CPU: {model}, {os.cpu_count()} logical cores, widest vector extension {widest}."
+
+
 def time_to_reach(points, target):
     """The time at which the log-log line through (time, rmse) points reaches
     `target`, between the two points that bracket it, or from the last two if
@@ -268,7 +287,7 @@ def main():
         f"Scene `{args.scene}` at {width}x{height}, {args.threads} threads, median of "
         f"{args.seeds} seeds; ours `{package}`; Mitsuba 3.9.1 `llvm_ad_rgb`, `direct` integrator "
         f"({args.mitsuba_integrator}), `{sensor_type}` sensor, stratified sampler. Load average "
-        f"{load_before:.1f} before, {load_after:.1f} after.",
+        f"{load_before:.1f} before, {load_after:.1f} after. {machine()}",
         "",
         "| Mitsuba | " + " | ".join(f"{spp} spp" for spp in TARGET_SPP) + " |",
         "| --- | " + " | ".join("---" for _ in TARGET_SPP) + " |",
