@@ -112,8 +112,12 @@ class Mitsuba:
                 self.mi, description, width, height, spp, 0, self.integrator
             )
             self.loaded[key] = self.mi.load_dict(scene_dict)
-            # A warm-up render compiles and caches the kernels.
+            # A warm-up render compiles and caches the kernels. `eval` only
+            # launches it: without the wait, the first timed render also
+            # paid for the rest of the warm-up (twice the time at 16 and at
+            # 256 spp).
             self.dr.eval(self.mi.render(self.loaded[key], spp=spp, seed=999_999))
+            self.dr.sync_thread()
         return self.loaded[key]
 
     def render(self, description, width, height, spp, seed):
