@@ -8,13 +8,20 @@
 #   book/measure-first-build.sh            # print the times
 #   book/measure-first-build.sh --readme   # also write them into README.md,
 #                                          # between its first-build markers
+#   book/measure-first-build.sh --phases   # the same build and tests, split
+#                                          # into build, render, test build
+#                                          # and test run, with cargo's
+#                                          # --timings reports copied to
+#                                          # target/first-build-timings/
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 write_readme=false
+phases=false
 case "${1:-}" in
   --readme) write_readme=true ;;
+  --phases) phases=true ;;
   "") ;;
-  *) echo "usage: book/measure-first-build.sh [--readme]" >&2; exit 2 ;;
+  *) echo "usage: book/measure-first-build.sh [--readme | --phases]" >&2; exit 2 ;;
 esac
 clone="$(mktemp -d)"
 trap 'rm -rf "$clone"' EXIT
@@ -22,6 +29,27 @@ git clone -q "$repo_root" "$clone"
 cd "$clone"
 load_before="$(uptime | sed 's/.*load average: //')"
 echo "load average before: $load_before"
+seconds_since() { printf '%.1f' "$(echo "$(date +%s.%N) - $1" | bc)"; }
+if $phases; then
+  start=$(date +%s.%N)
+  cargo build -q -p motion-blur --timings
+  build=$(seconds_since "$start")
+  start=$(date +%s.%N)
+  target/debug/motion-blur scenes/closing.toml -o target/closing.png 2>&1 | tail -1
+  render=$(seconds_since "$start")
+  start=$(date +%s.%N)
+  cargo test -q --workspace --no-run --timings
+  test_build=$(seconds_since "$start")
+  start=$(date +%s.%N)
+  cargo test -q --workspace 2>&1 | grep -E "^test result" | awk '{p += $4; f += $6} END {print p " passed, " f " failed"}'
+  test_run=$(seconds_since "$start")
+  echo "load average after: $(uptime | sed 's/.*load average: //')"
+  echo "build $build s, render $render s, test build $test_build s, test run $test_run s"
+  mkdir -p "$repo_root/target/first-build-timings"
+  cp target/cargo-timings/cargo-timing-*.html "$repo_root/target/first-build-timings/"
+  echo "cargo's timing reports (first the build, then the test build): target/first-build-timings/"
+  exit 0
+fi
 start=$(date +%s.%N)
 cargo run -q -p motion-blur -- scenes/closing.toml -o target/closing.png 2>&1 | tail -1
 middle=$(date +%s.%N)

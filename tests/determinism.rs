@@ -85,8 +85,9 @@ fn one_and_two_threads_agree(name: &str, file: &str) {
             // Chapter 3's split estimator casts 4 rays at every rough hit,
             // so its cost grows as 4 to the power of the depth: depth 4
             // still takes every kind of path through the recursion (rough
-            // mirror to rough glass and out), at about a tenth of the time
-            // of rough-reflection.toml's 6.
+            // mirror to rough glass and out), in a third of the time of
+            // rough-reflection.toml's 6 (2.2 s against 6.5 s, by libtest's
+            // `-Z unstable-options --report-time`).
             max_depth: scene.settings.max_depth.min(4),
             ..scene.settings
         };

@@ -188,11 +188,12 @@ def machine():
             text = cpuinfo.read()
     except OSError:
         return "CPU unknown."
-    model = next(
-        (line.split(":", 1)[1].strip() for line in text.splitlines() if line.startswith("model name")),
-        "unknown",
-    )
-    flags = next((line.split(":", 1)[1].split() for line in text.splitlines() if line.startswith("flags")), [])
+    fields = {}
+    for line in text.splitlines():
+        name, _, value = line.partition(":")
+        fields.setdefault(name.strip(), value.strip())
+    model = fields.get("model name", "unknown")
+    flags = fields.get("flags", "").split()
     widest = next((name for name in ("avx512f", "avx2", "avx", "sse4_2") if name in flags), "sse2")
     return f"CPU: {model}, {os.cpu_count()} logical cores, widest vector extension {widest}."
 
