@@ -18,20 +18,126 @@
 //! the higher Sobol dimensions would not do as well (their pairs are not
 //! (0, m, 2)-nets). Any spp from 1 to 65536 works; powers of two are best,
 //! since only they complete the net.
+//!
+//! Since only those two dimensions are ever used, their points are computed
+//! in closed form rather than from the crate's table of direction numbers
+//! (see [`first_two_sobol_dimensions`]); the scrambles are the crate's own,
+//! and a test checks every point against `sobol_burley::sample_4d`.
 
 use crate::math::Vec2;
+use sobol_burley::parts::{hash, owen_scramble_rev, u32_to_f32_norm};
 
 // ANCHOR: sobol_strategy
-/// Sample `index` of the 2D dimension whose key is `key`.
+/// Sample `index` of the 2D dimension whose key is `key`: the crate's
+/// `sample_4d(index, 0, key)` in its first two coordinates.
 pub(super) fn sample_2d(key: u64, index: u32) -> Vec2 {
-    // Sobol dimensions 0 and 1; `sample_4d` computes them (and 2 and 3)
-    // in one call, a third faster than two calls of `sample`.
-    let [x, y, _, _] = sobol_burley::sample_4d(index, 0, key as u32);
-    Vec2::new(x, y)
+    let seed = key as u32;
+    let [first, second] = first_two_sobol_dimensions(shuffled_index(index, seed));
+    // Each coordinate's own Owen scramble, as the crate derives it.
+    let seed = seed.wrapping_mul(SCRAMBLE_MULTIPLIER);
+    Vec2::new(
+        scrambled(first, seed ^ DIMENSION_SALTS[0]),
+        scrambled(second, seed ^ DIMENSION_SALTS[1]),
+    )
 }
 
-/// Sample `index` of a 1D dimension.
+/// Sample `index` of a 1D dimension: the crate's `sample(index, 0, key)`.
 pub(super) fn sample_1d(key: u64, index: u32) -> f32 {
-    sobol_burley::sample(index, 0, key as u32)
+    let seed = key as u32;
+    let [first, _] = first_two_sobol_dimensions(shuffled_index(index, seed));
+    scrambled(
+        first,
+        seed.wrapping_mul(SCRAMBLE_MULTIPLIER) ^ DIMENSION_SALTS[0],
+    )
 }
 // ANCHOR_END: sobol_strategy
+
+// The constants with which `sobol_burley` 0.5 derives its hashes from the
+// seed (its `sample` and `sample_4d`); the test below fails if they drift.
+const INDEX_SALT: u32 = 0x79c6_8e4a;
+const SCRAMBLE_MULTIPLIER: u32 = 0x9c8f_2d3b;
+const DIMENSION_SALTS: [u32; 2] = [0x912f_69ba, 0x174f_18ab];
+
+/// The sample index, bit-reversed and Owen-scrambled by the seed: Burley's
+/// shuffle, which gives each seed a statistically independent sequence.
+#[inline]
+fn shuffled_index(index: u32, seed: u32) -> u32 {
+    debug_assert!(index < 1 << 16);
+    owen_scramble_rev(index.reverse_bits(), hash(seed ^ INDEX_SALT))
+}
+
+/// A point's bit-reversed Owen scramble, undone and made a float in [0, 1).
+#[inline]
+fn scrambled(sobol_reversed: u32, scramble_seed: u32) -> f32 {
+    u32_to_f32_norm(owen_scramble_rev(sobol_reversed, hash(scramble_seed)).reverse_bits())
+}
+
+// ANCHOR: first_two_sobol_dimensions
+/// Sobol dimensions 0 and 1 of the point whose bit-reversed index is
+/// `index_reversed`, in bit-reversed form (bit `j` is the point's binary
+/// digit `j + 1` after the point), from the top 16 bits of the index.
+///
+/// A Sobol coordinate is a matrix times the index's bits over GF(2). For
+/// dimension 0 the matrix is the identity: the coordinate is the index
+/// with its bits mirrored (van der Corput). For dimension 1 it is Pascal's
+/// triangle mod 2: digit `j` is the XOR of the index bits `k` with
+/// `binomial(k, j)` odd, which by Lucas's theorem are the `k` whose binary
+/// form contains `j`'s. Such a sum over supersets takes one step per bit
+/// of `j` (4 for 16 bits), each XOR-ing in the bits `2^b` places above,
+/// instead of one table look-up per set bit of the index.
+#[inline]
+fn first_two_sobol_dimensions(index_reversed: u32) -> [u32; 2] {
+    // Bit k is the index's bit k: the crate uses the top 16 bits only.
+    let first = (index_reversed & 0xffff_0000).reverse_bits();
+    let mut second = first;
+    second ^= (second >> 1) & 0x5555_5555;
+    second ^= (second >> 2) & 0x3333_3333;
+    second ^= (second >> 4) & 0x0f0f_0f0f;
+    second ^= (second >> 8) & 0x00ff_00ff;
+    [first, second]
+}
+// ANCHOR_END: first_two_sobol_dimensions
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn points_are_the_crates_own_bit_for_bit() {
+        // Every index of the largest spp, for keys that exercise all bits.
+        let keys = [
+            0u64,
+            1,
+            2,
+            0xdead_beef,
+            u32::MAX as u64,
+            0x1234_5678_9abc_def0,
+        ];
+        for key in keys {
+            for index in 0..1 << 16 {
+                let [x, y, _, _] = sobol_burley::sample_4d(index, 0, key as u32);
+                let point = sample_2d(key, index);
+                assert_eq!(
+                    (point.x.to_bits(), point.y.to_bits()),
+                    (x.to_bits(), y.to_bits()),
+                    "key {key:#x}, index {index}"
+                );
+                let single = sobol_burley::sample(index, 0, key as u32);
+                assert_eq!(sample_1d(key, index).to_bits(), single.to_bits());
+            }
+        }
+    }
+
+    #[test]
+    fn the_second_dimension_is_pascals_triangle_mod_2() {
+        // Index 2^k alone: digit j of its coordinate is binomial(k, j) mod 2.
+        for k in 0..16u32 {
+            let [first, second] = first_two_sobol_dimensions((1u32 << k).reverse_bits());
+            assert_eq!(first, 1 << k);
+            let expected = (0..=k)
+                .filter(|&j| (j & k) == j)
+                .fold(0u32, |bits, j| bits | 1 << j);
+            assert_eq!(second, expected, "k = {k}");
+        }
+    }
+}
