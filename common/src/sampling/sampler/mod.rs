@@ -215,8 +215,17 @@ pub struct PixelSampler {
     /// The current sample's index, and the next dimension it draws.
     index: u32,
     next_dimension: u32,
+    /// The keys of the current pixel's first dimensions, each with the kind
+    /// it was made for, filled as the first sample draws them: every
+    /// sample of the pixel draws the same dimensions, and a key costs two
+    /// hashes.
+    key_cache: [Option<(SamplerKind, u64)>; CACHED_KEYS],
 }
 // ANCHOR_END: pixel_sampler
+
+/// How many dimensions' keys a pixel keeps: the film, the lens, the time,
+/// and a light and a gloss sample at each of several bounces.
+const CACHED_KEYS: usize = 16;
 
 /// Seed purposes (see [`derive_seed`]): a family tag, plus the dimension
 /// number for the families drawn per dimension.
@@ -272,6 +281,7 @@ impl PixelSampler {
             tracer_rng: PixelRng::for_pixel(derive_seed(seed, TRACER_PURPOSE), 0, 0),
             index: 0,
             next_dimension: 1,
+            key_cache: [None; CACHED_KEYS],
         }
     }
 
@@ -287,6 +297,7 @@ impl PixelSampler {
         self.tracer_rng = PixelRng::for_pixel(derive_seed(self.seed, TRACER_PURPOSE), x, y);
         self.index = 0;
         self.next_dimension = 1;
+        self.key_cache = [None; CACHED_KEYS];
     }
 
     // ANCHOR: start_sample
@@ -402,7 +413,22 @@ impl PixelSampler {
     /// The key of `dimension` for `kind` in the current pixel: everything
     /// its values depend on but the sample index. The fixed pattern's
     /// ignores the pixel, so every pixel gets the same points.
-    fn dimension_key(&self, kind: SamplerKind, dimension: u32) -> u64 {
+    fn dimension_key(&mut self, kind: SamplerKind, dimension: u32) -> u64 {
+        let Some(slot) = self.key_cache.get_mut(dimension as usize) else {
+            return self.computed_key(kind, dimension);
+        };
+        match *slot {
+            Some((cached_kind, key)) if cached_kind == kind => key,
+            _ => {
+                let key = self.computed_key(kind, dimension);
+                self.key_cache[dimension as usize] = Some((kind, key));
+                key
+            }
+        }
+    }
+
+    /// [`Self::dimension_key`], computed.
+    fn computed_key(&self, kind: SamplerKind, dimension: u32) -> u64 {
         let pixel = match kind {
             SamplerKind::FixedPattern => 0,
             _ => self.pixel_hash,
