@@ -28,6 +28,21 @@ impl PixelAccumulator {
         self.squared_deviations += delta * (value - self.mean);
     }
 
+    /// The sample standard deviation of the noisiest channel (zero below
+    /// two samples): how spread out this pixel's samples are, which
+    /// adaptive sampling (`render::adaptive`) compares between pixels.
+    pub fn spread(&self) -> f64 {
+        if self.count < 2 {
+            return 0.0;
+        }
+        let variance = self.squared_deviations.max_element() / (self.count - 1) as f64;
+        if variance.is_finite() {
+            variance.max(0.0).sqrt()
+        } else {
+            0.0
+        }
+    }
+
     /// The mean and the estimated variance of the mean (zero for one sample).
     ///
     /// The variance of a mean of radiances near 1e20 exceeds the largest

@@ -44,6 +44,8 @@ CONFIGURATIONS = {
         ("`--light-sampling solid_angle`", ["--light-sampling", "solid_angle"]),
         ("`--light-sampling area`", ["--light-sampling", "area"]),
         ("area, `--sampler sobol`", ["--light-sampling", "area", "--sampler", "sobol"]),
+        ("`--adaptive-spp`", ["--adaptive-spp"]),
+        ("`--adaptive-spp --sampler sobol`", ["--adaptive-spp", "--sampler", "sobol"]),
     ],
     # Chapter 4 adds the lens points' source to chapter 2's choices (its
     # fixed 16-point pattern needs spp a multiple of 16, which 4 is not).
@@ -52,6 +54,7 @@ CONFIGURATIONS = {
         ("`--sampler sobol`", ["--sampler", "sobol"]),
         ("`--lens-sampler independent`", ["--lens-sampler", "independent"]),
         ("`--light-sampling area`", ["--light-sampling", "area"]),
+        ("`--adaptive-spp`", ["--adaptive-spp"]),
     ],
 }
 #: Our spp ladder (perfect squares, for the stratified sampler).

@@ -77,6 +77,11 @@ pub struct RenderArgs {
     /// variance that is honest for every sampler.
     #[arg(long)]
     pub variance: Option<PathBuf>,
+    /// Adaptive sampling: a pilot pass of spp/4 samples per pixel, then the
+    /// rest of the budget shared out where the pilot's neighbours were
+    /// noisy (the book's "Adaptive sampling" appendix); same mean spp.
+    #[arg(long)]
+    pub adaptive_spp: bool,
 }
 
 impl RenderArgs {
@@ -90,6 +95,7 @@ impl RenderArgs {
             sampler: self.sampler.unwrap_or(base.sampler),
             max_depth: self.max_depth.unwrap_or(base.max_depth),
             seed: self.seed.unwrap_or(base.seed),
+            adaptive_spp: self.adaptive_spp || base.adaptive_spp,
             ..base
         };
         settings

@@ -64,8 +64,14 @@ impl Summary<'_> {
         } else {
             String::new()
         };
+        // A pixel's count varies under --adaptive-spp; spp is then the mean.
+        let adaptive = if settings.adaptive_spp {
+            ", adaptive spp"
+        } else {
+            ""
+        };
         format!(
-            "{}: {}x{} at {} spp ({} sampler{strategy}) on {threads} in {seconds:.3} s, \
+            "{}: {}x{} at {} spp ({} sampler{adaptive}{strategy}) on {threads} in {seconds:.3} s, \
              {:.2} Mrays/s{breakdown}; wrote {}",
             self.chapter,
             settings.width,

@@ -26,6 +26,14 @@ impl RayCounts {
     }
 }
 
+impl std::ops::Add for RayCounts {
+    type Output = Self;
+    fn add(mut self, other: Self) -> Self {
+        self += other;
+        self
+    }
+}
+
 impl AddAssign for RayCounts {
     fn add_assign(&mut self, other: Self) {
         self.camera += other.camera;

@@ -8,6 +8,7 @@
 //! [`Film`]. Randomness is seeded per pixel, so the image does not depend
 //! on the thread count.
 
+pub mod adaptive;
 mod counters;
 mod settings;
 
@@ -51,6 +52,9 @@ pub fn render<F>(settings: &RenderSettings, progress: Progress, radiance: F) -> 
 where
     F: Fn(Vec2, &mut PixelSampler, &mut RayCounts) -> Vec3A + Sync,
 {
+    if settings.adaptive_spp {
+        return adaptive::render(settings, progress, radiance);
+    }
     let (width, height) = (settings.width, settings.height);
     let bar = progress_bar(height as u64, progress);
     let rows: Vec<(Vec<(Vec3A, Vec3A)>, RayCounts)> = (0..height)
@@ -152,8 +156,15 @@ mod tests {
 
     #[test]
     fn every_sampler_gives_the_same_image_on_any_number_of_threads() {
-        for sampler in SamplerKind::ALL {
-            let settings = settings(sampler);
+        for (sampler, adaptive) in SamplerKind::ALL
+            .into_iter()
+            .flat_map(|s| [(s, false), (s, true)])
+        {
+            let settings = RenderSettings {
+                adaptive_spp: adaptive,
+                spp: 16,
+                ..settings(sampler)
+            };
             let on_threads = |threads| {
                 let pool = rayon::ThreadPoolBuilder::new()
                     .num_threads(threads)
@@ -161,14 +172,25 @@ mod tests {
                     .expect("thread pool");
                 pool.install(|| render(&settings, Progress::Quiet, fingerprint))
             };
-            assert_eq!(on_threads(1).film, on_threads(3).film, "{sampler}");
+            assert_eq!(
+                on_threads(1).film,
+                on_threads(3).film,
+                "{sampler}, adaptive {adaptive}"
+            );
         }
     }
 
     #[test]
     fn film_positions_lie_in_their_pixel() {
-        for sampler in SamplerKind::ALL {
-            let film = render(&settings(sampler), Progress::Quiet, |film, _, _| {
+        for (sampler, adaptive) in SamplerKind::ALL
+            .into_iter()
+            .flat_map(|s| [(s, false), (s, true)])
+        {
+            let settings = RenderSettings {
+                adaptive_spp: adaptive,
+                ..settings(sampler)
+            };
+            let film = render(&settings, Progress::Quiet, |film, _, _| {
                 Vec3A::new(film.x, film.y, 0.0)
             })
             .film;

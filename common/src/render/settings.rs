@@ -46,6 +46,9 @@ pub struct RenderSettings {
     /// Chapter 4's lens positions per pixel in a fixed pattern, if the
     /// scene asks for them (`--lens-samples` overrides it).
     pub lens_samples: Option<u32>,
+    /// Adaptive sampling (`--adaptive-spp`): a pilot pass, then the rest of the
+    /// samples where the pilot was noisy (`render::adaptive`).
+    pub adaptive_spp: bool,
 }
 
 /// The most shadow rays per visible point and light accepted.
@@ -241,6 +244,7 @@ impl Default for RenderSettings {
             gloss: GlossSettings::default(),
             motion: MotionSettings::default(),
             lens_samples: None,
+            adaptive_spp: false,
         }
     }
 }
@@ -268,9 +272,7 @@ impl RenderSettings {
                 self.spp
             ));
         }
-        let tiled = std::iter::once(self.sampler)
-            .chain(self.sampler_overrides.kinds())
-            .find(|kind| kind.needs_square_spp());
+        let tiled = self.tiled_kind();
         if let Some(kind) = tiled
             && self.strata_per_axis().pow(2) != self.spp
         {
@@ -288,7 +290,38 @@ impl RenderSettings {
         }
         self.soft_shadows.check()?;
         self.gloss.check()?;
+        if self.adaptive_spp {
+            // Both cycle a fixed set of values by sample index, for the
+            // render's spp; a pixel's adaptive count is another number.
+            if self.lens_samples.is_some() {
+                return Err(
+                    "--adaptive-spp gives each pixel its own number of samples, so it \
+                            cannot be combined with lens_samples (--lens-samples)"
+                        .to_string(),
+                );
+            }
+            if self.motion.time_samples.is_some() {
+                return Err(
+                    "--adaptive-spp gives each pixel its own number of samples, so it \
+                            cannot be combined with time_samples (--time-samples)"
+                        .to_string(),
+                );
+            }
+        }
         check_lens_samples(self.lens_samples, self.spp)
+    }
+
+    /// The first sampler kind in use that tiles the pixel with `k × k`
+    /// strata, if any: then every pixel's count must be a perfect square.
+    fn tiled_kind(&self) -> Option<crate::sampling::SamplerKind> {
+        std::iter::once(self.sampler)
+            .chain(self.sampler_overrides.kinds())
+            .find(|kind| kind.needs_square_spp())
+    }
+
+    /// True if a sampler in use needs a perfect square spp.
+    pub fn needs_square_spp(&self) -> bool {
+        self.tiled_kind().is_some()
     }
 
     /// `k` for `spp = k²` (rounded down for other values).
@@ -300,6 +333,31 @@ impl RenderSettings {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn adaptive_sampling_refuses_the_fixed_per_sample_patterns() {
+        let adaptive = RenderSettings {
+            adaptive_spp: true,
+            ..RenderSettings::default()
+        };
+        assert!(adaptive.check().is_ok());
+        let lens = RenderSettings {
+            lens_samples: Some(4),
+            ..adaptive
+        };
+        assert!(
+            lens.check()
+                .unwrap_err()
+                .contains("lens_samples (--lens-samples)")
+        );
+        let mut time = adaptive;
+        time.motion.time_samples = Some(4);
+        assert!(
+            time.check()
+                .unwrap_err()
+                .contains("time_samples (--time-samples)")
+        );
+    }
 
     #[test]
     fn limits_are_enforced_with_named_settings() {

@@ -14,6 +14,7 @@ mod stratified;
 pub mod warps;
 
 pub use pixel_rng::PixelRng;
+pub(crate) use pixel_rng::derive_seed;
 pub use sampler::{Dimension, PixelSampler, SamplerKind, SamplerOverrides};
 pub use shadow_pattern::{ShadowJitter, ShadowPattern};
 pub(crate) use stratified::{column_and_row, keep_in_stratum};

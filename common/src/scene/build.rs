@@ -233,6 +233,7 @@ fn render_settings(description: &RenderDescription) -> Check<RenderSettings> {
             time_samples: description.time_samples,
             time_scheme: description.time_scheme,
         },
+        adaptive_spp: defaults.adaptive_spp,
         sampler_overrides: SamplerOverrides {
             lens: description.lens_sampler,
             ..defaults.sampler_overrides

@@ -89,34 +89,28 @@ fn chapter_3_extras(input: &ExtraInput) -> Result<Vec<ExtraTable>, String> {
     ])
 }
 
-/// The chapter-1 strategies: the samplers, for anti-aliasing.
+/// The chapter-1 strategies: the samplers, for anti-aliasing, and the two
+/// best with adaptive samples per pixel (the "Adaptive sampling" appendix).
 fn chapter_1_samplers() -> Vec<ChapterStrategy> {
     [
-        SamplerKind::Independent,
-        SamplerKind::FixedPattern,
-        SamplerKind::Stratified,
-        SamplerKind::Sobol,
+        ("independent", SamplerKind::Independent, false),
+        ("fixed_pattern", SamplerKind::FixedPattern, false),
+        ("stratified", SamplerKind::Stratified, false),
+        ("sobol", SamplerKind::Sobol, false),
+        ("stratified, adaptive spp", SamplerKind::Stratified, true),
+        ("sobol, adaptive spp", SamplerKind::Sobol, true),
     ]
     .into_iter()
-    .map(|sampler| {
+    .map(|(name, sampler, adaptive_spp)| {
         let render = quiet(whitted::render);
+        let with = move |settings: &RenderSettings| RenderSettings {
+            sampler,
+            adaptive_spp,
+            ..*settings
+        };
         ChapterStrategy {
-            strategy: Strategy::new(sampler.name(), move |scene, settings| {
-                render(
-                    scene,
-                    &RenderSettings {
-                        sampler,
-                        ..*settings
-                    },
-                )
-            }),
-            accepts: Box::new(move |settings| {
-                RenderSettings {
-                    sampler,
-                    ..*settings
-                }
-                .check()
-            }),
+            strategy: Strategy::new(name, move |scene, settings| render(scene, &with(settings))),
+            accepts: Box::new(move |settings| with(settings).check()),
         }
     })
     .collect()
@@ -168,6 +162,24 @@ fn chapter_2_light_sampling() -> Vec<ChapterStrategy> {
             }),
             accepts: Box::new(|settings| settings.check()),
         })
+        .chain(std::iter::once(ChapterStrategy {
+            // The default with adaptive samples per pixel (the "Adaptive
+            // sampling" appendix).
+            strategy: Strategy::new("1 per sample, adaptive, adaptive spp", |scene, settings| {
+                let settings = RenderSettings {
+                    adaptive_spp: true,
+                    ..*settings
+                };
+                soft_shadows::render(scene, &settings, Progress::Quiet)
+            }),
+            accepts: Box::new(|settings| {
+                RenderSettings {
+                    adaptive_spp: true,
+                    ..*settings
+                }
+                .check()
+            }),
+        }))
         .collect()
 }
 

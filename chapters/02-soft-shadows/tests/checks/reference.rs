@@ -31,7 +31,20 @@ fn render_batched(tracer: &SoftShadows, scene: &Scene, settings: &RenderSettings
 }
 
 fn compare(tracer: &SoftShadows, scene: &Scene, label: &str) -> Result<String, String> {
+    compare_with(tracer, scene, label, false)
+}
+
+fn compare_with(
+    tracer: &SoftShadows,
+    scene: &Scene,
+    label: &str,
+    adaptive: bool,
+) -> Result<String, String> {
     let (settings, reference_settings) = reference_test_settings(&scene.settings);
+    let settings = RenderSettings {
+        adaptive_spp: adaptive,
+        ..settings
+    };
     let render = render_batched(tracer, scene, &settings);
     check_against_reference(
         "soft-shadows",
@@ -68,6 +81,19 @@ fn solid_angle_sampling_matches_the_reference() {
 #[test]
 fn the_default_matches_the_reference() {
     check(&SoftShadows::default(), "default");
+}
+
+/// Adaptive sampling (`--adaptive-spp`, common's `render::adaptive`): each
+/// batch of 16 samples per pixel is a pilot of 4 and 12 more per pixel on
+/// average, shared by the pilot's neighbours' noise. Its pixel averages
+/// must be as unbiased as the uniform render's.
+#[test]
+fn adaptive_sampling_matches_the_reference() {
+    let label = "adaptive";
+    match compare_with(&SoftShadows::default(), &load_scene(), label, true) {
+        Ok(report) => println!("{label}: {report}"),
+        Err(report) => panic!("{label}: {report}"),
+    }
 }
 
 #[test]

@@ -397,6 +397,11 @@ impl PixelSampler {
     }
     // ANCHOR_END: tracer_rng
 
+    /// The samples per pixel this sampler was made for.
+    pub fn spp(&self) -> u32 {
+        self.spp
+    }
+
     /// The index of the current sample in its pixel, `0` to `spp − 1`: for
     /// a fixed pattern that a tracer cycles through by sample (chapter 4's
     /// lens positions).

@@ -1,0 +1,297 @@
+//! Adaptive sampling: more samples where the image is noisy (`--adaptive-spp`;
+//! the "Adaptive sampling" appendix).
+//!
+//! A uniform render gives every pixel the same `spp`, but the noise is not
+//! spread evenly: a pixel of lit floor is almost exact after a few samples,
+//! while a pixel on a penumbra or a silhouette is not after hundreds. The
+//! mean squared error of the image is the mean of `σ_p² / n_p` over its
+//! pixels (`σ_p²` the variance of one sample of pixel `p`, `n_p` its
+//! samples); for a fixed total of samples it is smallest when `n_p` grows
+//! with `σ_p` (Lagrange). Whitted (1980) already spent extra rays where
+//! neighbouring samples disagreed; Mitchell (1987) made the rule
+//! statistical.
+//!
+//! The render takes two passes. A pilot pass gives every pixel a quarter of
+//! the budget. Each pixel's share of the rest then follows the largest
+//! sample spread among its eight *neighbours*' pilots, not its own: its
+//! count is then independent of its own samples, so the pixel's average
+//! of all its samples stays unbiased (a pixel whose own pilot decided its
+//! count would keep sampling where its first samples happened to spread,
+//! and weight them accordingly). Noise is smooth across the image, so the
+//! neighbours are a good guide. The second pass draws fresh samples, seeded
+//! apart from the pilot's, so they are independent of everything that
+//! chose their number.
+
+use super::{Progress, Render, RenderSettings, progress_bar};
+use crate::film::{Film, PixelAccumulator};
+use crate::math::{Vec2, Vec3A};
+use crate::render::RayCounts;
+use crate::sampling::{PixelSampler, derive_seed};
+use rayon::prelude::*;
+
+/// The seed purpose of the second pass's samplers.
+const SECOND_PASS_PURPOSE: u64 = 0xada9;
+
+/// Every pixel keeps at least this fraction of the mean spread as its
+/// score, so that no pixel whose neighbours all looked flat by chance is
+/// left with its pilot alone.
+const SCORE_FLOOR: f64 = 0.1;
+
+/// No pixel takes more than this many times the render's spp in its second
+/// pass: a few extreme pixels cannot swallow the budget.
+const MAX_SHARE: u32 = 16;
+
+// ANCHOR: adaptive_counts
+/// The second pass's samples for each pixel, from the pilot's sample
+/// spreads (`spreads[p]`, row-major, `width` per row): the budget of
+/// `total` samples is shared in proportion to each pixel's score, the
+/// largest spread among its eight neighbours (plus a floor), and each
+/// share is rounded to a count the sampler accepts (`valid`).
+pub fn second_pass_counts(
+    spreads: &[f64],
+    width: usize,
+    total: u64,
+    max_count: u32,
+    valid: impl Fn(u32) -> u32,
+) -> Vec<u32> {
+    let height = spreads.len() / width.max(1);
+    let scores: Vec<f64> = (0..spreads.len())
+        .map(|p| {
+            let (x, y) = ((p % width) as isize, (p / width) as isize);
+            let mut largest = 0.0f64;
+            for (dx, dy) in NEIGHBOURS {
+                let (nx, ny) = (x + dx, y + dy);
+                if nx >= 0 && ny >= 0 && (nx as usize) < width && (ny as usize) < height {
+                    largest = largest.max(spreads[ny as usize * width + nx as usize]);
+                }
+            }
+            largest
+        })
+        .collect();
+    let mean = scores.iter().sum::<f64>() / scores.len().max(1) as f64;
+    let floor = SCORE_FLOOR * mean;
+    let sum: f64 = scores.iter().map(|s| s + floor).sum();
+    scores
+        .iter()
+        .map(|&score| {
+            // All spreads zero (a flat image): the budget evenly.
+            let share = if sum > 0.0 {
+                total as f64 * (score + floor) / sum
+            } else {
+                total as f64 / scores.len().max(1) as f64
+            };
+            valid(share.round().min(max_count as f64) as u32)
+        })
+        .collect()
+}
+// ANCHOR_END: adaptive_counts
+
+/// The eight neighbours of a pixel, not the pixel itself.
+const NEIGHBOURS: [(isize, isize); 8] = [
+    (-1, -1),
+    (0, -1),
+    (1, -1),
+    (-1, 0),
+    (1, 0),
+    (-1, 1),
+    (0, 1),
+    (1, 1),
+];
+
+/// The number of samples nearest to `n` that the settings' samplers accept:
+/// a perfect square for those that tile the pixel, `n` for the others.
+fn nearest_valid(settings: &RenderSettings, n: u32) -> u32 {
+    if settings.needs_square_spp() {
+        let k = (n as f64).sqrt().round() as u32;
+        k * k
+    } else {
+        n
+    }
+}
+
+/// The pilot's samples per pixel: a quarter of `spp`, as a valid count
+/// (at least one).
+pub fn pilot_spp(settings: &RenderSettings) -> u32 {
+    if settings.needs_square_spp() {
+        (settings.strata_per_axis() / 2).max(1).pow(2)
+    } else {
+        (settings.spp / 4).max(1)
+    }
+}
+
+// ANCHOR: adaptive_render
+/// [`super::render`] with adaptive sampling: a pilot pass, then the rest of
+/// the budget where the pilot's neighbours were noisy.
+pub(super) fn render<F>(settings: &RenderSettings, progress: Progress, radiance: F) -> Render
+where
+    F: Fn(Vec2, &mut PixelSampler, &mut RayCounts) -> Vec3A + Sync,
+{
+    let (width, height) = (settings.width as usize, settings.height as usize);
+    let bar = progress_bar(2 * height as u64, progress);
+    let mut pixels = vec![PixelAccumulator::default(); width * height];
+    let pilot = pilot_spp(settings);
+    let mut rays = add_samples(
+        settings,
+        settings.seed,
+        &mut pixels,
+        |_| pilot,
+        &bar,
+        &radiance,
+    );
+
+    let spreads: Vec<f64> = pixels.iter().map(PixelAccumulator::spread).collect();
+    let budget = (settings.spp - pilot) as u64 * (width * height) as u64;
+    let max_count = (MAX_SHARE * settings.spp).min(super::MAX_SPP);
+    let counts = second_pass_counts(&spreads, width, budget, max_count, |n| {
+        nearest_valid(settings, n)
+    });
+    let seed = derive_seed(settings.seed, SECOND_PASS_PURPOSE);
+    rays += add_samples(settings, seed, &mut pixels, |p| counts[p], &bar, &radiance);
+    bar.finish_and_clear();
+
+    let (pixels, variance) = pixels.iter().map(PixelAccumulator::finish).unzip();
+    Render {
+        film: Film {
+            width: settings.width,
+            height: settings.height,
+            pixels,
+            variance,
+        },
+        rays,
+    }
+}
+// ANCHOR_END: adaptive_render
+
+/// Adds `count(p)` samples to each pixel `p`'s accumulator, from samplers
+/// seeded by `seed`, rows in parallel.
+fn add_samples<F>(
+    settings: &RenderSettings,
+    seed: u64,
+    pixels: &mut [PixelAccumulator],
+    count: impl Fn(usize) -> u32 + Sync,
+    bar: &indicatif::ProgressBar,
+    radiance: &F,
+) -> RayCounts
+where
+    F: Fn(Vec2, &mut PixelSampler, &mut RayCounts) -> Vec3A + Sync,
+{
+    let width = settings.width as usize;
+    pixels
+        .par_chunks_mut(width)
+        .enumerate()
+        .map(|(y, row)| {
+            let mut rays = RayCounts::default();
+            // A sampler is made for a number of samples; consecutive
+            // pixels of a row often share one.
+            let mut sampler: Option<PixelSampler> = None;
+            for (x, pixel) in row.iter_mut().enumerate() {
+                let n = count(y * width + x);
+                if n == 0 {
+                    continue;
+                }
+                let sampler = match &mut sampler {
+                    Some(s) if s.spp() == n => s,
+                    _ => sampler.insert(PixelSampler::with_overrides(
+                        settings.sampler,
+                        settings.sampler_overrides,
+                        n,
+                        seed,
+                    )),
+                };
+                sampler.start_pixel(x as u32, y as u32);
+                let corner = Vec2::new(x as f32, y as f32);
+                for index in 0..n {
+                    let film = corner + sampler.start_sample(index);
+                    pixel.add(radiance(film, sampler, &mut rays));
+                }
+            }
+            bar.inc(1);
+            rays
+        })
+        .reduce(RayCounts::default, |a, b| a + b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pixels_count_does_not_depend_on_its_own_spread() {
+        let mut spreads = vec![1.0; 5 * 4];
+        let before = second_pass_counts(&spreads, 5, 1000, 10_000, |n| n);
+        // Pixel (2, 1) becomes very noisy: its neighbours get more, it does not.
+        spreads[5 + 2] = 50.0;
+        let after = second_pass_counts(&spreads, 5, 1000, 10_000, |n| n);
+        let centre = 5 + 2;
+        let neighbours = [1, 2, 3, 6, 8, 11, 12, 13];
+        for p in neighbours {
+            assert!(
+                after[p] > before[p],
+                "neighbour {p}: {} -> {}",
+                before[p],
+                after[p]
+            );
+        }
+        assert!(
+            after[centre] <= before[centre],
+            "{} -> {}",
+            before[centre],
+            after[centre]
+        );
+    }
+
+    #[test]
+    fn the_budget_is_shared_and_rounded_to_valid_counts() {
+        let spreads: Vec<f64> = (0..64).map(|p| (p % 7) as f64).collect();
+        let square = |n: u32| ((n as f64).sqrt().round() as u32).pow(2);
+        let counts = second_pass_counts(&spreads, 8, 64 * 48, 1000, square);
+        assert!(counts.iter().all(|&n| square(n) == n));
+        let total: u32 = counts.iter().sum();
+        // Rounding to squares moves the total, but not far.
+        assert!((2400..=3800).contains(&total), "total {total}");
+        // A flat image shares the budget evenly.
+        let flat = second_pass_counts(&[0.0; 64], 8, 64 * 48, 1000, |n| n);
+        assert!(flat.iter().all(|&n| n == 48), "{flat:?}");
+    }
+
+    #[test]
+    fn the_mean_count_is_the_render_s_spp() {
+        use crate::render::{Progress, RenderSettings, render};
+        use crate::sampling::SamplerKind;
+        for sampler in [SamplerKind::Stratified, SamplerKind::Sobol] {
+            let settings = RenderSettings {
+                width: 32,
+                height: 24,
+                spp: 64,
+                sampler,
+                adaptive_spp: true,
+                ..RenderSettings::default()
+            };
+            // Noisy only on a diagonal band: the budget goes there.
+            let rendered = render(&settings, Progress::Quiet, |film, sampler, rays| {
+                rays.camera += 1;
+                let near_band = (film.x - film.y - 4.0).abs() < 2.0;
+                let noise = if near_band {
+                    sampler.tracer_rng().uniform()
+                } else {
+                    0.5
+                };
+                Vec3A::splat(noise)
+            });
+            let pixels = (settings.width * settings.height) as f64;
+            let mean = rendered.rays.camera as f64 / pixels;
+            assert!(
+                (mean - 64.0).abs() < 64.0 * 0.05,
+                "{sampler}: mean spp {mean}"
+            );
+        }
+    }
+
+    #[test]
+    fn no_pixel_takes_more_than_the_cap() {
+        let mut spreads = vec![0.0; 9];
+        spreads[0] = 1.0;
+        let counts = second_pass_counts(&spreads, 3, 1_000_000, 100, |n| n);
+        assert!(counts.iter().all(|&n| n <= 100), "{counts:?}");
+    }
+}
