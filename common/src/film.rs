@@ -28,9 +28,28 @@ impl PixelAccumulator {
         self.squared_deviations += delta * (value - self.mean);
     }
 
+    /// The samples of `self` and `other` together, as if added one by one
+    /// (Chan, Golub and LeVeque's pairwise update of the mean and of the
+    /// sum of squared deviations).
+    pub fn merged(&self, other: &Self) -> Self {
+        let count = self.count + other.count;
+        if count == 0 {
+            return *self;
+        }
+        let (a, b, n) = (self.count as f64, other.count as f64, count as f64);
+        let delta = other.mean - self.mean;
+        Self {
+            mean: self.mean + delta * (b / n),
+            squared_deviations: self.squared_deviations
+                + other.squared_deviations
+                + delta * delta * (a * b / n),
+            count,
+        }
+    }
+
     /// The sample standard deviation of the noisiest channel (zero below
-    /// two samples): how spread out this pixel's samples are, which
-    /// adaptive sampling (`render::adaptive`) compares between pixels.
+    /// two samples): how spread out these samples are, which adaptive
+    /// sampling (`render::adaptive`) measures around each pixel.
     pub fn spread(&self) -> f64 {
         if self.count < 2 {
             return 0.0;

@@ -12,15 +12,16 @@
 //! statistical.
 //!
 //! The render takes two passes. A pilot pass gives every pixel a quarter of
-//! the budget. Each pixel's share of the rest then follows the largest
-//! sample spread among its eight *neighbours*' pilots, not its own: its
-//! count is then independent of its own samples, so the pixel's average
-//! of all its samples stays unbiased (a pixel whose own pilot decided its
-//! count would keep sampling where its first samples happened to spread,
-//! and weight them accordingly). Noise is smooth across the image, so the
-//! neighbours are a good guide. The second pass draws fresh samples, seeded
-//! apart from the pilot's, so they are independent of everything that
-//! chose their number.
+//! the budget. Each pixel's share of the rest then follows the spread of
+//! its eight *neighbours*' pilot samples pooled, not of its own: its count
+//! is then independent of its own samples, so the pixel's average of all
+//! its samples stays unbiased (a pixel whose own pilot decided its count
+//! would keep sampling where its first samples happened to spread, and
+//! stop where they happened to agree). Noise is smooth across the image,
+//! so the neighbours are a good guide, and pooled they measure it even
+//! from one pilot sample each (then it is how much neighbouring pixels
+//! differ, Whitted's test). The second pass continues a Sobol pixel's
+//! sequence and draws a fresh set, seeded apart, for the other samplers.
 
 use super::{Progress, Render, RenderSettings, progress_bar};
 use crate::film::{Film, PixelAccumulator};
@@ -28,6 +29,7 @@ use crate::math::{Vec2, Vec3A};
 use crate::render::RayCounts;
 use crate::sampling::{PixelSampler, derive_seed};
 use rayon::prelude::*;
+use std::ops::Range;
 
 /// The seed purpose of the second pass's samplers.
 const SECOND_PASS_PURPOSE: u64 = 0xada9;
@@ -42,30 +44,30 @@ const SCORE_FLOOR: f64 = 0.1;
 const MAX_SHARE: u32 = 16;
 
 // ANCHOR: adaptive_counts
-/// The second pass's samples for each pixel, from the pilot's sample
-/// spreads (`spreads[p]`, row-major, `width` per row): the budget of
-/// `total` samples is shared in proportion to each pixel's score, the
-/// largest spread among its eight neighbours (plus a floor), and each
-/// share is rounded to a count the sampler accepts (`valid`).
+/// The second pass's samples for each pixel, from the pilot's samples
+/// (`pilot[p]`, row-major, `width` per row): the budget of `total` samples
+/// is shared in proportion to each pixel's score, the spread of all its
+/// eight neighbours' pilot samples pooled (plus a floor), and each share
+/// is rounded to a count the sampler accepts (`valid`).
 pub fn second_pass_counts(
-    spreads: &[f64],
+    pilot: &[PixelAccumulator],
     width: usize,
     total: u64,
     max_count: u32,
     valid: impl Fn(u32) -> u32,
 ) -> Vec<u32> {
-    let height = spreads.len() / width.max(1);
-    let scores: Vec<f64> = (0..spreads.len())
+    let height = pilot.len() / width.max(1);
+    let scores: Vec<f64> = (0..pilot.len())
         .map(|p| {
             let (x, y) = ((p % width) as isize, (p / width) as isize);
-            let mut largest = 0.0f64;
+            let mut around = PixelAccumulator::default();
             for (dx, dy) in NEIGHBOURS {
                 let (nx, ny) = (x + dx, y + dy);
                 if nx >= 0 && ny >= 0 && (nx as usize) < width && (ny as usize) < height {
-                    largest = largest.max(spreads[ny as usize * width + nx as usize]);
+                    around = around.merged(&pilot[ny as usize * width + nx as usize]);
                 }
             }
-            largest
+            around.spread()
         })
         .collect();
     let mean = scores.iter().sum::<f64>() / scores.len().max(1) as f64;
@@ -98,15 +100,31 @@ const NEIGHBOURS: [(isize, isize); 8] = [
     (1, 1),
 ];
 
-/// The number of samples nearest to `n` that the settings' samplers accept:
-/// a perfect square for those that tile the pixel, `n` for the others.
-fn nearest_valid(settings: &RenderSettings, n: u32) -> u32 {
+/// The number of samples nearest to `n` (at most `max`) that the
+/// settings' samplers accept: a perfect square for those that tile the
+/// pixel, `n` for the others.
+fn nearest_valid(settings: &RenderSettings, n: u32, max: u32) -> u32 {
     if settings.needs_square_spp() {
-        let k = (n as f64).sqrt().round() as u32;
+        let mut k = (n as f64).sqrt().round() as u32;
+        if k * k > max {
+            k -= 1;
+        }
         k * k
     } else {
-        n
+        n.min(max)
     }
+}
+
+/// True if every dimension's points are a function of the sample index
+/// alone, whatever the pixel's count: Sobol, and the independent kind
+/// beside it (the render's own kind also gives the film).
+fn extends_its_sequence(settings: &RenderSettings) -> bool {
+    use crate::sampling::SamplerKind::{Independent, Sobol};
+    settings.sampler == Sobol
+        && settings
+            .sampler_overrides
+            .kinds()
+            .all(|kind| matches!(kind, Sobol | Independent))
 }
 
 /// The pilot's samples per pixel: a quarter of `spp`, as a valid count
@@ -134,19 +152,34 @@ where
         settings,
         settings.seed,
         &mut pixels,
-        |_| pilot,
+        |_| 0..pilot,
         &bar,
         &radiance,
     );
 
-    let spreads: Vec<f64> = pixels.iter().map(PixelAccumulator::spread).collect();
     let budget = (settings.spp - pilot) as u64 * (width * height) as u64;
-    let max_count = (MAX_SHARE * settings.spp).min(super::MAX_SPP);
-    let counts = second_pass_counts(&spreads, width, budget, max_count, |n| {
-        nearest_valid(settings, n)
+    let max_count = (MAX_SHARE * settings.spp).min(super::MAX_SPP - pilot);
+    let counts = second_pass_counts(&pixels, width, budget, max_count, |n| {
+        nearest_valid(settings, n, max_count)
     });
-    let seed = derive_seed(settings.seed, SECOND_PASS_PURPOSE);
-    rays += add_samples(settings, seed, &mut pixels, |p| counts[p], &bar, &radiance);
+    // Sobol points do not depend on the pixel's sample count, so the second
+    // pass continues the pilot's sequence: a pixel's samples are then the
+    // first points of one scrambled sequence, as well spread as a uniform
+    // render's. The stratified grid of one count is not part of another's,
+    // so the other samplers draw a fresh set, seeded apart.
+    let (seed, first) = if extends_its_sequence(settings) {
+        (settings.seed, pilot)
+    } else {
+        (derive_seed(settings.seed, SECOND_PASS_PURPOSE), 0)
+    };
+    rays += add_samples(
+        settings,
+        seed,
+        &mut pixels,
+        |p| first..first + counts[p],
+        &bar,
+        &radiance,
+    );
     bar.finish_and_clear();
 
     let (pixels, variance) = pixels.iter().map(PixelAccumulator::finish).unzip();
@@ -162,13 +195,13 @@ where
 }
 // ANCHOR_END: adaptive_render
 
-/// Adds `count(p)` samples to each pixel `p`'s accumulator, from samplers
-/// seeded by `seed`, rows in parallel.
+/// Adds the samples `indices(p)` of each pixel `p` to its accumulator,
+/// from samplers seeded by `seed`, rows in parallel.
 fn add_samples<F>(
     settings: &RenderSettings,
     seed: u64,
     pixels: &mut [PixelAccumulator],
-    count: impl Fn(usize) -> u32 + Sync,
+    indices: impl Fn(usize) -> Range<u32> + Sync,
     bar: &indicatif::ProgressBar,
     radiance: &F,
 ) -> RayCounts
@@ -185,22 +218,22 @@ where
             // pixels of a row often share one.
             let mut sampler: Option<PixelSampler> = None;
             for (x, pixel) in row.iter_mut().enumerate() {
-                let n = count(y * width + x);
-                if n == 0 {
+                let indices = indices(y * width + x);
+                if indices.is_empty() {
                     continue;
                 }
                 let sampler = match &mut sampler {
-                    Some(s) if s.spp() == n => s,
+                    Some(s) if s.spp() == indices.end => s,
                     _ => sampler.insert(PixelSampler::with_overrides(
                         settings.sampler,
                         settings.sampler_overrides,
-                        n,
+                        indices.end,
                         seed,
                     )),
                 };
                 sampler.start_pixel(x as u32, y as u32);
                 let corner = Vec2::new(x as f32, y as f32);
-                for index in 0..n {
+                for index in indices {
                     let film = corner + sampler.start_sample(index);
                     pixel.add(radiance(film, sampler, &mut rays));
                 }
@@ -215,14 +248,23 @@ where
 mod tests {
     use super::*;
 
+    /// A pixel whose pilot samples are `samples`.
+    fn pixel(samples: &[f32]) -> PixelAccumulator {
+        let mut pixel = PixelAccumulator::default();
+        for &value in samples {
+            pixel.add(Vec3A::splat(value));
+        }
+        pixel
+    }
+
     #[test]
-    fn a_pixels_count_does_not_depend_on_its_own_spread() {
-        let mut spreads = vec![1.0; 5 * 4];
-        let before = second_pass_counts(&spreads, 5, 1000, 10_000, |n| n);
+    fn a_pixels_count_does_not_depend_on_its_own_samples() {
+        let mut pilot = vec![pixel(&[1.0, 1.1]); 5 * 4];
+        let before = second_pass_counts(&pilot, 5, 1000, 10_000, |n| n);
         // Pixel (2, 1) becomes very noisy: its neighbours get more, it does not.
-        spreads[5 + 2] = 50.0;
-        let after = second_pass_counts(&spreads, 5, 1000, 10_000, |n| n);
         let centre = 5 + 2;
+        pilot[centre] = pixel(&[0.0, 9.0]);
+        let after = second_pass_counts(&pilot, 5, 1000, 10_000, |n| n);
         let neighbours = [1, 2, 3, 6, 8, 11, 12, 13];
         for p in neighbours {
             assert!(
@@ -241,16 +283,29 @@ mod tests {
     }
 
     #[test]
+    fn one_pilot_sample_per_pixel_is_enough_where_neighbours_differ() {
+        // An edge down the middle of single-sample pilots: the pixels beside
+        // it, whose neighbours disagree, get the budget.
+        let pilot: Vec<PixelAccumulator> = (0..8 * 6)
+            .map(|p| pixel(&[if p % 8 < 4 { 0.0 } else { 1.0 }]))
+            .collect();
+        let counts = second_pass_counts(&pilot, 8, 8 * 6 * 4, 1000, |n| n);
+        for row in counts.chunks(8) {
+            assert!(row[3] > 4 * row[0] && row[4] > 4 * row[7], "{row:?}");
+        }
+    }
+
+    #[test]
     fn the_budget_is_shared_and_rounded_to_valid_counts() {
-        let spreads: Vec<f64> = (0..64).map(|p| (p % 7) as f64).collect();
+        let pilot: Vec<PixelAccumulator> = (0..64).map(|p| pixel(&[0.0, (p % 7) as f32])).collect();
         let square = |n: u32| ((n as f64).sqrt().round() as u32).pow(2);
-        let counts = second_pass_counts(&spreads, 8, 64 * 48, 1000, square);
+        let counts = second_pass_counts(&pilot, 8, 64 * 48, 1000, square);
         assert!(counts.iter().all(|&n| square(n) == n));
         let total: u32 = counts.iter().sum();
         // Rounding to squares moves the total, but not far.
         assert!((2400..=3800).contains(&total), "total {total}");
         // A flat image shares the budget evenly.
-        let flat = second_pass_counts(&[0.0; 64], 8, 64 * 48, 1000, |n| n);
+        let flat = second_pass_counts(&[pixel(&[0.5, 0.5]); 64], 8, 64 * 48, 1000, |n| n);
         assert!(flat.iter().all(|&n| n == 48), "{flat:?}");
     }
 
@@ -289,9 +344,9 @@ mod tests {
 
     #[test]
     fn no_pixel_takes_more_than_the_cap() {
-        let mut spreads = vec![0.0; 9];
-        spreads[0] = 1.0;
-        let counts = second_pass_counts(&spreads, 3, 1_000_000, 100, |n| n);
+        let mut pilot = vec![pixel(&[0.0, 0.0]); 9];
+        pilot[0] = pixel(&[0.0, 1.0]);
+        let counts = second_pass_counts(&pilot, 3, 1_000_000, 100, |n| n);
         assert!(counts.iter().all(|&n| n <= 100), "{counts:?}");
     }
 }

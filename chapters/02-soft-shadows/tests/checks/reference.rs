@@ -10,7 +10,7 @@ use common::check::{BATCHES, check_against_reference, reference_test_settings, r
 use common::film::Film;
 use common::light::RectangleLight;
 use common::render::{Progress, RenderSettings};
-use common::sampling::{ShadowJitter, ShadowPattern};
+use common::sampling::{SamplerKind, ShadowJitter, ShadowPattern};
 use common::scene::Scene;
 use soft_shadows::{Estimator, LightSampling, SoftShadows};
 use std::path::Path;
@@ -31,20 +31,17 @@ fn render_batched(tracer: &SoftShadows, scene: &Scene, settings: &RenderSettings
 }
 
 fn compare(tracer: &SoftShadows, scene: &Scene, label: &str) -> Result<String, String> {
-    compare_with(tracer, scene, label, false)
+    compare_with(tracer, scene, label, |settings| settings)
 }
 
 fn compare_with(
     tracer: &SoftShadows,
     scene: &Scene,
     label: &str,
-    adaptive: bool,
+    adapt: impl Fn(RenderSettings) -> RenderSettings,
 ) -> Result<String, String> {
     let (settings, reference_settings) = reference_test_settings(&scene.settings);
-    let settings = RenderSettings {
-        adaptive_spp: adaptive,
-        ..settings
-    };
+    let settings = adapt(settings);
     let render = render_batched(tracer, scene, &settings);
     check_against_reference(
         "soft-shadows",
@@ -87,12 +84,20 @@ fn the_default_matches_the_reference() {
 /// batch of 16 samples per pixel is a pilot of 4 and 12 more per pixel on
 /// average, shared by the pilot's neighbours' noise. Its pixel averages
 /// must be as unbiased as the uniform render's.
+/// With Sobol points the second pass continues the pilot's sequence.
 #[test]
 fn adaptive_sampling_matches_the_reference() {
-    let label = "adaptive";
-    match compare_with(&SoftShadows::default(), &load_scene(), label, true) {
-        Ok(report) => println!("{label}: {report}"),
-        Err(report) => panic!("{label}: {report}"),
+    for sampler in [SamplerKind::Stratified, SamplerKind::Sobol] {
+        let label = format!("adaptive-{sampler}");
+        let adaptive = |settings| RenderSettings {
+            adaptive_spp: true,
+            sampler,
+            ..settings
+        };
+        match compare_with(&SoftShadows::default(), &load_scene(), &label, adaptive) {
+            Ok(report) => println!("{label}: {report}"),
+            Err(report) => panic!("{label}: {report}"),
+        }
     }
 }
 
