@@ -28,37 +28,15 @@ impl PixelAccumulator {
         self.squared_deviations += delta * (value - self.mean);
     }
 
-    /// The samples of `self` and `other` together, as if added one by one
-    /// (Chan, Golub and LeVeque's pairwise update of the mean and of the
-    /// sum of squared deviations).
-    pub fn merged(&self, other: &Self) -> Self {
-        let count = self.count + other.count;
-        if count == 0 {
-            return *self;
-        }
-        let (a, b, n) = (self.count as f64, other.count as f64, count as f64);
-        let delta = other.mean - self.mean;
-        Self {
-            mean: self.mean + delta * (b / n),
-            squared_deviations: self.squared_deviations
-                + other.squared_deviations
-                + delta * delta * (a * b / n),
-            count,
-        }
-    }
-
-    /// The sample standard deviation of the noisiest channel (zero below
-    /// two samples): how spread out these samples are, which adaptive
-    /// sampling (`render::adaptive`) measures around each pixel.
-    pub fn spread(&self) -> f64 {
-        if self.count < 2 {
-            return 0.0;
-        }
-        let variance = self.squared_deviations.max_element() / (self.count - 1) as f64;
-        if variance.is_finite() {
-            variance.max(0.0).sqrt()
-        } else {
-            0.0
+    /// The count, sum and sum of squares of the samples so far: moments
+    /// that add up over pixels, so that adaptive sampling
+    /// (`render::adaptive`) can pool the samples of several pixels.
+    pub fn moments(&self) -> Moments {
+        let n = self.count as f64;
+        Moments {
+            count: n,
+            sum: self.mean * n,
+            sum_of_squares: self.squared_deviations + self.mean * self.mean * n,
         }
     }
 
@@ -89,6 +67,46 @@ impl PixelAccumulator {
             saturate(variance_of_mean.z, mean.z),
         );
         (mean, variance)
+    }
+}
+
+/// The count, sum and sum of squares of a set of samples, per channel
+/// ([`PixelAccumulator::moments`]); two sets together have the sums of
+/// theirs.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Moments {
+    /// How many samples.
+    pub count: f64,
+    /// Their sum.
+    pub sum: DVec3,
+    /// The sum of their squares.
+    pub sum_of_squares: DVec3,
+}
+
+impl std::ops::AddAssign for Moments {
+    fn add_assign(&mut self, other: Self) {
+        self.count += other.count;
+        self.sum += other.sum;
+        self.sum_of_squares += other.sum_of_squares;
+    }
+}
+
+impl Moments {
+    /// The sample standard deviation of the noisiest channel (zero below
+    /// two samples): how spread out these samples are. From the sums the
+    /// difference `Σx² − (Σx)²/n` can cancel, which only matters for a
+    /// spread far below the values; it is clamped at zero.
+    pub fn spread(&self) -> f64 {
+        if self.count < 2.0 {
+            return 0.0;
+        }
+        let deviations = self.sum_of_squares - self.sum * self.sum / self.count;
+        let variance = deviations.max_element() / (self.count - 1.0);
+        if variance.is_finite() {
+            variance.max(0.0).sqrt()
+        } else {
+            0.0
+        }
     }
 }
 

@@ -24,7 +24,7 @@
 //! sequence and draws a fresh set, seeded apart, for the other samplers.
 
 use super::{Progress, Render, RenderSettings, progress_bar};
-use crate::film::{Film, PixelAccumulator};
+use crate::film::{Film, Moments, PixelAccumulator};
 use crate::math::{Vec2, Vec3A};
 use crate::render::RayCounts;
 use crate::sampling::{PixelSampler, derive_seed};
@@ -57,14 +57,16 @@ pub fn second_pass_counts(
     valid: impl Fn(u32) -> u32,
 ) -> Vec<u32> {
     let height = pilot.len() / width.max(1);
+    let moments: Vec<Moments> = pilot.iter().map(PixelAccumulator::moments).collect();
     let scores: Vec<f64> = (0..pilot.len())
+        .into_par_iter()
         .map(|p| {
             let (x, y) = ((p % width) as isize, (p / width) as isize);
-            let mut around = PixelAccumulator::default();
+            let mut around = Moments::default();
             for (dx, dy) in NEIGHBOURS {
                 let (nx, ny) = (x + dx, y + dy);
                 if nx >= 0 && ny >= 0 && (nx as usize) < width && (ny as usize) < height {
-                    around = around.merged(&pilot[ny as usize * width + nx as usize]);
+                    around += moments[ny as usize * width + nx as usize];
                 }
             }
             around.spread()
@@ -214,23 +216,20 @@ where
         .enumerate()
         .map(|(y, row)| {
             let mut rays = RayCounts::default();
-            // A sampler is made for a number of samples; consecutive
-            // pixels of a row often share one.
-            let mut sampler: Option<PixelSampler> = None;
+            // One sampler per row, told each pixel's count.
+            let mut sampler = PixelSampler::with_overrides(
+                settings.sampler,
+                settings.sampler_overrides,
+                settings.spp,
+                seed,
+            );
+            let sampler = &mut sampler;
             for (x, pixel) in row.iter_mut().enumerate() {
                 let indices = indices(y * width + x);
                 if indices.is_empty() {
                     continue;
                 }
-                let sampler = match &mut sampler {
-                    Some(s) if s.spp() == indices.end => s,
-                    _ => sampler.insert(PixelSampler::with_overrides(
-                        settings.sampler,
-                        settings.sampler_overrides,
-                        indices.end,
-                        seed,
-                    )),
-                };
+                sampler.set_spp(indices.end);
                 sampler.start_pixel(x as u32, y as u32);
                 let corner = Vec2::new(x as f32, y as f32);
                 for index in indices {

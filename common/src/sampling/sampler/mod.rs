@@ -257,18 +257,7 @@ impl PixelSampler {
         spp: u32,
         seed: u64,
     ) -> Self {
-        assert!(
-            (1..=1 << 16).contains(&spp),
-            "spp must be in 1..=65536, got {spp}"
-        );
-        let strata_per_axis = spp.isqrt();
-        assert!(
-            !std::iter::once(kind)
-                .chain(overrides.kinds())
-                .any(SamplerKind::needs_square_spp)
-                || strata_per_axis * strata_per_axis == spp,
-            "a stratified sampler needs a perfect square spp, got {spp}"
-        );
+        let strata_per_axis = checked_strata_per_axis(kind, overrides, spp);
         Self {
             kind,
             overrides,
@@ -402,6 +391,18 @@ impl PixelSampler {
         self.spp
     }
 
+    /// Makes this sampler one for `spp` samples per pixel, from the next
+    /// [`start_pixel`](Self::start_pixel) on: what a new sampler of the
+    /// same kinds and seed would be, without its set-up (adaptive sampling
+    /// gives each pixel its own count).
+    ///
+    /// # Panics
+    /// As [`PixelSampler::new`].
+    pub fn set_spp(&mut self, spp: u32) {
+        self.strata_per_axis = checked_strata_per_axis(self.kind, self.overrides, spp);
+        self.spp = spp;
+    }
+
     /// The index of the current sample in its pixel, `0` to `spp − 1`: for
     /// a fixed pattern that a tracer cycles through by sample (chapter 4's
     /// lens positions).
@@ -440,6 +441,24 @@ impl PixelSampler {
         };
         mix64(self.family_seeds[kind as usize] ^ pixel ^ mix64(dimension as u64 + 1))
     }
+}
+
+/// `k` for `spp = k²`, after checking that `spp` is in `1..=65536` and a
+/// perfect square if a kind in use tiles the pixel.
+fn checked_strata_per_axis(kind: SamplerKind, overrides: SamplerOverrides, spp: u32) -> u32 {
+    assert!(
+        (1..=1 << 16).contains(&spp),
+        "spp must be in 1..=65536, got {spp}"
+    );
+    let strata_per_axis = spp.isqrt();
+    assert!(
+        !std::iter::once(kind)
+            .chain(overrides.kinds())
+            .any(SamplerKind::needs_square_spp)
+            || strata_per_axis * strata_per_axis == spp,
+        "a stratified sampler needs a perfect square spp, got {spp}"
+    );
+    strata_per_axis
 }
 
 /// Two uniform numbers in `[0, 1)` from the 64-bit hash of `key` and

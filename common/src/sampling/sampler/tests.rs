@@ -543,3 +543,28 @@ fn every_dimension_of_every_sampler_is_uniform() {
     }
     assert_eq!(tests, UNIFORMITY_TESTS);
 }
+
+#[test]
+fn a_sampler_told_another_spp_is_a_new_sampler_of_that_spp() {
+    for kind in SamplerKind::ALL {
+        let mut reused = PixelSampler::new(kind, 64, 9);
+        for spp in [4, 16, 9, 1] {
+            reused.set_spp(spp);
+            let mut fresh = PixelSampler::new(kind, spp, 9);
+            for sampler in [&mut reused, &mut fresh] {
+                sampler.start_pixel(5, 3);
+            }
+            for index in 0..spp {
+                let draws = |sampler: &mut PixelSampler| {
+                    let film = sampler.start_sample(index);
+                    (
+                        film,
+                        sampler.next_2d(Dimension::Light),
+                        sampler.next_1d(Dimension::Time),
+                    )
+                };
+                assert_eq!(draws(&mut reused), draws(&mut fresh), "{kind}, spp {spp}");
+            }
+        }
+    }
+}
