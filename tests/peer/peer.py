@@ -55,6 +55,7 @@ CONFIGURATIONS = {
         ("`--lens-sampler independent`", ["--lens-sampler", "independent"]),
         ("`--light-sampling area`", ["--light-sampling", "area"]),
         ("`--adaptive-spp`", ["--adaptive-spp"]),
+        ("`--adaptive-spp --sampler sobol`", ["--adaptive-spp", "--sampler", "sobol"]),
     ],
 }
 #: Our spp ladder (perfect squares, for the stratified sampler).

@@ -386,7 +386,7 @@ impl PixelSampler {
     }
     // ANCHOR_END: tracer_rng
 
-    /// The samples per pixel this sampler was made for.
+    /// The samples per pixel this sampler is set for.
     pub fn spp(&self) -> u32 {
         self.spp
     }
