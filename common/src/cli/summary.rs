@@ -135,5 +135,18 @@ mod tests {
             ..summary
         };
         assert!(plain.line(false).contains("(fixed_pattern sampler) on"));
+        let adaptive_settings = RenderSettings {
+            adaptive_spp: true,
+            ..settings
+        };
+        let adaptive = Summary {
+            settings: &adaptive_settings,
+            ..summary
+        };
+        let line = adaptive.line(false);
+        assert!(
+            line.contains("at 16 spp (fixed_pattern sampler, adaptive spp; light: area) on"),
+            "{line}"
+        );
     }
 }

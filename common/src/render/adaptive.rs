@@ -49,7 +49,7 @@ const MAX_SHARE: u32 = 16;
 /// is shared in proportion to each pixel's score, the spread of all its
 /// eight neighbours' pilot samples pooled (plus a floor), and each share
 /// is rounded to a count the sampler accepts (`valid`).
-pub fn second_pass_counts(
+fn second_pass_counts(
     pilot: &[PixelAccumulator],
     width: usize,
     total: u64,
@@ -131,7 +131,7 @@ fn extends_its_sequence(settings: &RenderSettings) -> bool {
 
 /// The pilot's samples per pixel: a quarter of `spp`, as a valid count
 /// (at least one).
-pub fn pilot_spp(settings: &RenderSettings) -> u32 {
+fn pilot_spp(settings: &RenderSettings) -> u32 {
     if settings.needs_square_spp() {
         (settings.strata_per_axis() / 2).max(1).pow(2)
     } else {
@@ -229,7 +229,9 @@ where
                 if indices.is_empty() {
                     continue;
                 }
-                sampler.set_spp(indices.end);
+                if sampler.spp() != indices.end {
+                    sampler.set_spp(indices.end);
+                }
                 sampler.start_pixel(x as u32, y as u32);
                 let corner = Vec2::new(x as f32, y as f32);
                 for index in indices {

@@ -8,7 +8,7 @@
 //! [`Film`]. Randomness is seeded per pixel, so the image does not depend
 //! on the thread count.
 
-pub mod adaptive;
+mod adaptive;
 mod counters;
 mod settings;
 
