@@ -63,6 +63,39 @@ fn every_scene_renders_finite_non_negative_pixels_with_every_chapter() {
     }
 }
 
+/// The same with adaptive samples per pixel (`--adaptive-spp`), by the last
+/// chapter, which renders every scene: at 16 spp the pilot has 4 samples,
+/// so the second pass follows the pilot's spreads, and those must stay
+/// finite whatever the scene (huge radiances, lights touching surfaces).
+#[test]
+fn every_scene_renders_finite_non_negative_pixels_with_adaptive_spp() {
+    for path in scene_files() {
+        let scene = Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let settings = RenderSettings {
+            width: 40,
+            height: 30,
+            spp: 16,
+            adaptive_spp: true,
+            ..scene.settings
+        };
+        let render = motion_blur::render(&scene, &settings, Progress::Quiet);
+        for (index, pixel) in render.film.pixels.iter().enumerate() {
+            let (x, y) = (index as u32 % settings.width, index as u32 / settings.width);
+            assert!(
+                pixel.is_finite() && pixel.min_element() >= 0.0,
+                "{} with --adaptive-spp: pixel ({x}, {y}) is {pixel:?}",
+                path.display()
+            );
+        }
+        let samples = render.rays.camera as f64 / (settings.width * settings.height) as f64;
+        assert!(
+            (samples - 16.0).abs() < 16.0 * 0.25,
+            "{}: {samples} samples per pixel on average",
+            path.display()
+        );
+    }
+}
+
 /// Each chapter's default render, by chapter number.
 const CHAPTERS: [(u32, RenderFn); 5] = [
     (1, whitted::render),

@@ -30,11 +30,16 @@ impl MotionBlurFlags {
         flags.or(settings.motion)
     }
 
-    /// The render settings with the earlier chapters' sampler choices
-    /// applied (chapter 4's lens sampler); the time scheme's is applied by
-    /// [`crate::render_with`].
+    /// The render settings with this chapter's choices (so that their
+    /// check sees `--time-samples` beside `--adaptive-spp`) and the earlier
+    /// chapters' sampler choices applied (chapter 4's lens sampler); the
+    /// time scheme's sampler is applied by [`crate::render_with`].
     pub fn settings(&self, settings: &RenderSettings) -> Result<RenderSettings, String> {
-        self.depth_of_field.settings(settings)
+        let settings = RenderSettings {
+            motion: self.choices(settings),
+            ..*settings
+        };
+        self.depth_of_field.settings(&settings)
     }
 
     /// The tracer these flags (and the scene's settings) ask for.
@@ -119,6 +124,29 @@ mod tests {
             .unwrap();
         assert_eq!(overridden.time_scheme, TimeScheme::Decorrelated);
         assert_eq!(overridden.time_samples, Some(2));
+    }
+
+    #[test]
+    fn time_samples_given_as_a_flag_are_refused_with_adaptive_spp() {
+        // Instants cycled by sample index need the same count in every pixel.
+        let adaptive = RenderSettings {
+            adaptive_spp: true,
+            ..RenderSettings::default()
+        };
+        let message = parse(&["--time-samples", "4"])
+            .settings(&adaptive)
+            .unwrap_err();
+        assert!(
+            message.contains("--adaptive-spp") && message.contains("--time-samples"),
+            "{message}"
+        );
+        // One instant per sample, the default, is no cycle.
+        assert!(parse(&["--time-samples", "16"]).settings(&adaptive).is_ok());
+        assert!(
+            parse(&["--time-samples", "4"])
+                .settings(&RenderSettings::default())
+                .is_ok()
+        );
     }
 
     #[test]

@@ -300,7 +300,8 @@ impl RenderSettings {
                         .to_string(),
                 );
             }
-            if self.motion.time_samples.is_some() {
+            // One instant per sample (time_samples = spp) is the default.
+            if self.motion.time_samples.is_some_and(|n| n != self.spp) {
                 return Err(
                     "--adaptive-spp gives each pixel its own number of samples, so it \
                             cannot be combined with time_samples (--time-samples)"

@@ -46,6 +46,17 @@ fn bad_flags_fail_with_a_clear_message() {
     let (code, stderr) = run("depth-of-field.toml", &["--lens-samples", "16"]);
     assert_eq!(code, Some(1), "{stderr}");
     assert!(stderr.contains("multiple of lens_samples"), "{stderr}");
+    // A fixed lens pattern cycled by sample index needs the same count in
+    // every pixel.
+    let (code, stderr) = run(
+        "depth-of-field.toml",
+        &["--lens-samples", "1", "--adaptive-spp"],
+    );
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(
+        stderr.contains("--adaptive-spp") && stderr.contains("--lens-samples"),
+        "{stderr}"
+    );
     let (code, stderr) = run("depth-of-field.toml", &["--focus-distance", "-2"]);
     assert_eq!(code, Some(1), "{stderr}");
     assert!(stderr.contains("--focus-distance is a length"), "{stderr}");
