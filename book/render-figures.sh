@@ -204,6 +204,10 @@ render motion-blur scenes/motion-soft-shadows.toml "$images/motion-soft-shadows.
 echo "drawing the samplers' point sets..."
 cargo run --release -q -p tools --bin point-sets -- --book
 
+# The adaptive sampling appendix: how many samples each pixel took.
+echo "drawing the adaptive sample counts..."
+cargo run --release -q -p tools --bin sample-counts -- --book
+
 # The acceleration appendix: the cover of Ray Tracing in One Weekend, and
 # the time per ray against the number of shapes, with and without the
 # bounding volume hierarchy (timings: a quiet machine, as for the reports).

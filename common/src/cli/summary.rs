@@ -105,6 +105,7 @@ mod tests {
                 variance: vec![Vec3A::ZERO],
             },
             rays: Default::default(),
+            sample_counts: None,
         };
         render.rays.camera = 3_000_000;
         render.rays.shadow = 1_000_000;

@@ -62,6 +62,10 @@ where
     });
     match refused {
         Some(message) => Err(message),
-        None => Ok(Render { film, rays }),
+        None => Ok(Render {
+            film,
+            rays,
+            sample_counts: None,
+        }),
     }
 }

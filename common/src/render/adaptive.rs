@@ -193,6 +193,7 @@ where
             variance,
         },
         rays,
+        sample_counts: Some(counts.iter().map(|n| pilot + n).collect()),
     }
 }
 // ANCHOR_END: adaptive_render
@@ -340,6 +341,15 @@ mod tests {
                 (mean - 64.0).abs() < 64.0 * 0.05,
                 "{sampler}: mean spp {mean}"
             );
+            // The counts the render reports are the samples it took, and
+            // the band's pixels took more than the flat ones.
+            let counts = rendered
+                .sample_counts
+                .expect("adaptive renders report their counts");
+            let total: u64 = counts.iter().map(|&n| n as u64).sum();
+            assert_eq!(total, rendered.rays.camera);
+            let (band, flat) = (counts[6 * 32 + 10], counts[20 * 32 + 2]);
+            assert!(band > 4 * flat, "{sampler}: band {band}, flat {flat}");
         }
     }
 

@@ -32,6 +32,9 @@ pub struct Render {
     pub film: Film,
     /// Rays cast, by kind.
     pub rays: RayCounts,
+    /// Each pixel's number of samples, row-major, where they differ from
+    /// pixel to pixel (`--adaptive-spp`); `None` when every pixel took spp.
+    pub sample_counts: Option<Vec<u32>>,
 }
 
 /// Whether to draw a progress bar on stderr.
@@ -106,6 +109,7 @@ where
             variance,
         },
         rays,
+        sample_counts: None,
     }
 }
 // ANCHOR_END: render_loop
