@@ -8,8 +8,8 @@
 //! pixels (`σ_p²` the variance of one sample of pixel `p`, `n_p` its
 //! samples); for a fixed total of samples it is smallest when `n_p` grows
 //! with `σ_p` (Lagrange). Whitted (1980) already spent extra rays where
-//! neighbouring samples disagreed; Mitchell (1987) made the rule
-//! statistical.
+//! neighbouring samples disagreed; Lee, Redner and Uselton (1985) chose a
+//! pixel's count from its samples' variance, for distributed ray tracing.
 //!
 //! The render takes two passes. A pilot pass gives every pixel a quarter of
 //! the budget. Each pixel's share of the rest then follows the spread of
