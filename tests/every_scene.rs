@@ -50,16 +50,23 @@ fn every_scene_renders_finite_non_negative_pixels_with_every_chapter() {
             }
             rendered += 1;
             let render = render(&scene, &settings, Progress::Quiet);
-            for (index, pixel) in render.film.pixels.iter().enumerate() {
-                let (x, y) = (index as u32 % settings.width, index as u32 / settings.width);
-                assert!(
-                    pixel.is_finite() && pixel.min_element() >= 0.0,
-                    "{} with chapter {chapter}: pixel ({x}, {y}) is {pixel:?}",
-                    path.display()
-                );
-            }
+            let label = format!("{} with chapter {chapter}", path.display());
+            assert_finite_non_negative(&render, &label);
         }
         assert!(rendered > 0, "{}: no chapter renders it", path.display());
+    }
+}
+
+/// Fails, naming `label` and the pixel, unless every pixel of `render` is
+/// finite and non-negative.
+fn assert_finite_non_negative(render: &Render, label: &str) {
+    let width = render.film.width;
+    for (index, pixel) in render.film.pixels.iter().enumerate() {
+        let (x, y) = (index as u32 % width, index as u32 / width);
+        assert!(
+            pixel.is_finite() && pixel.min_element() >= 0.0,
+            "{label}: pixel ({x}, {y}) is {pixel:?}"
+        );
     }
 }
 
@@ -79,14 +86,7 @@ fn every_scene_renders_finite_non_negative_pixels_with_adaptive_spp() {
             ..scene.settings
         };
         let render = motion_blur::render(&scene, &settings, Progress::Quiet);
-        for (index, pixel) in render.film.pixels.iter().enumerate() {
-            let (x, y) = (index as u32 % settings.width, index as u32 / settings.width);
-            assert!(
-                pixel.is_finite() && pixel.min_element() >= 0.0,
-                "{} with --adaptive-spp: pixel ({x}, {y}) is {pixel:?}",
-                path.display()
-            );
-        }
+        assert_finite_non_negative(&render, &format!("{} with --adaptive-spp", path.display()));
         let samples = render.rays.camera as f64 / (settings.width * settings.height) as f64;
         assert!(
             (samples - 16.0).abs() < 16.0 * 0.25,
