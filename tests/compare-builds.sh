@@ -7,6 +7,9 @@
 #
 #   tests/compare-builds.sh BEFORE [AFTER=HEAD] [ROUNDS=5]
 #
+# COMPARE_FLAGS adds flags to every render, to time another strategy than
+# the default: COMPARE_FLAGS="--sampler sobol --spp 64" tests/compare-builds.sh ...
+#
 # Prints every run's wall time and the binary's own summary line, then the
 # mean wall time per commit and scene. Say how loaded the machine was: the
 # script prints `uptime` before and after.
@@ -31,6 +34,8 @@ build "$after"
 
 uptime
 scenes=("whitted scenes/whitted.toml" "soft-shadows scenes/soft-shadows.toml")
+read -r -a flags <<< "${COMPARE_FLAGS:-}"
+echo "flags: ${flags[*]:-(none)}"
 results="$(mktemp)"
 trap 'rm -f "$results"' EXIT
 for round in $(seq "$rounds"); do
@@ -38,7 +43,7 @@ for round in $(seq "$rounds"); do
         for entry in "${scenes[@]}"; do
             read -r binary scene <<< "$entry"
             start=$(date +%s.%N)
-            line=$("$work/$commit/target/release/$binary" "$scene" -o "$work/out.exr" --threads 2 2>&1 | tail -1)
+            line=$("$work/$commit/target/release/$binary" "$scene" -o "$work/out.exr" --threads 2 "${flags[@]}" 2>&1 | tail -1)
             end=$(date +%s.%N)
             seconds=$(echo "$end - $start" | bc)
             echo "$round $commit $binary $seconds | $line"

@@ -37,12 +37,7 @@ fn every_scene_renders_finite_non_negative_pixels_with_every_chapter() {
     );
     for path in files {
         let scene = Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
-        let settings = RenderSettings {
-            width: 40,
-            height: 30,
-            spp: 4,
-            ..scene.settings
-        };
+        let settings = small(&scene, 4);
         let mut rendered = 0;
         for (chapter, render) in CHAPTERS {
             if scene.required_chapter() > chapter {
@@ -54,6 +49,17 @@ fn every_scene_renders_finite_non_negative_pixels_with_every_chapter() {
             assert_finite_non_negative(&render, &label);
         }
         assert!(rendered > 0, "{}: no chapter renders it", path.display());
+    }
+}
+
+/// The scene's settings at 40x30 and `spp` samples per pixel: small
+/// enough to render every scene with every chapter in a few seconds.
+fn small(scene: &Scene, spp: u32) -> RenderSettings {
+    RenderSettings {
+        width: 40,
+        height: 30,
+        spp,
+        ..scene.settings
     }
 }
 
@@ -79,11 +85,8 @@ fn every_scene_renders_finite_non_negative_pixels_with_adaptive_spp() {
     for path in scene_files() {
         let scene = Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
         let settings = RenderSettings {
-            width: 40,
-            height: 30,
-            spp: 16,
             adaptive_spp: true,
-            ..scene.settings
+            ..small(&scene, 16)
         };
         let render = motion_blur::render(&scene, &settings, Progress::Quiet);
         assert_finite_non_negative(&render, &format!("{} with --adaptive-spp", path.display()));
@@ -109,12 +112,7 @@ const CHAPTERS: [(u32, RenderFn); 5] = [
 fn every_chapter_renders_an_earlier_chapters_scene_as_that_chapter_does() {
     for path in scene_files() {
         let scene = Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
-        let settings = RenderSettings {
-            width: 40,
-            height: 30,
-            spp: 4,
-            ..scene.settings
-        };
+        let settings = small(&scene, 4);
         let renders: Vec<(u32, Render)> = CHAPTERS
             .iter()
             .filter(|(chapter, _)| *chapter >= scene.required_chapter())

@@ -129,9 +129,9 @@ fn extends_its_sequence(settings: &RenderSettings) -> bool {
             .all(|kind| matches!(kind, Sobol | Independent))
 }
 
-/// The pilot's samples per pixel: a quarter of `spp`, as a valid count
-/// (at least one).
-fn pilot_spp(settings: &RenderSettings) -> u32 {
+/// The pilot's samples per pixel under `--adaptive-spp`: a quarter of
+/// `spp`, as a valid count (at least one).
+pub fn pilot_spp(settings: &RenderSettings) -> u32 {
     if settings.needs_square_spp() {
         (settings.strata_per_axis() / 2).max(1).pow(2)
     } else {

@@ -12,6 +12,7 @@ mod adaptive;
 mod counters;
 mod settings;
 
+pub use adaptive::pilot_spp;
 pub use counters::RayCounts;
 pub use settings::{
     GlossSettings, MAX_DEPTH, MAX_DIMENSION, MAX_GLOSS_RAYS, MAX_LENS_SAMPLES, MAX_PIXELS,

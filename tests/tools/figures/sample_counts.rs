@@ -16,7 +16,7 @@
 use clap::Parser;
 use common::image_io::write_linear_image;
 use common::math::Vec3A;
-use common::render::{Progress, RenderSettings};
+use common::render::{Progress, RenderSettings, pilot_spp};
 use common::scene::Scene;
 use std::path::{Path, PathBuf};
 
@@ -95,8 +95,7 @@ fn run(book: bool) -> Result<(), String> {
     let image = images.join("adaptive-counts.png");
     write_linear_image(&image, settings.width, settings.height, &grey)?;
     println!("wrote {}", image.display());
-    let pilot = (settings.strata_per_axis() / 2).pow(2);
-    let note = format!("Every pixel's pilot took {pilot} of them.");
+    let note = format!("Every pixel's pilot took {} of them.", pilot_spp(&settings));
     let text = texts.join("adaptive-counts.txt");
     std::fs::write(&text, summary(&counts, &note))
         .map_err(|e| format!("cannot write {}: {e}", text.display()))?;
