@@ -51,6 +51,7 @@ mod tests;
 use super::PixelRng;
 use super::pixel_rng::{derive_seed, mix64};
 use crate::math::Vec2;
+use sobol::SobolScrambles;
 use std::fmt;
 
 // ANCHOR: sampler_kind
@@ -215,11 +216,25 @@ pub struct PixelSampler {
     /// The current sample's index, and the next dimension it draws.
     index: u32,
     next_dimension: u32,
-    /// The keys of the current pixel's first dimensions, each with the kind
-    /// it was made for, filled as the first sample draws them: every
-    /// sample of the pixel draws the same dimensions, and a key costs two
-    /// hashes.
-    key_cache: [Option<(SamplerKind, u64)>; CACHED_KEYS],
+    /// The current sample's index with its bits mirrored, which every
+    /// Sobol dimension of the sample starts from (set only if a Sobol
+    /// sampler is in use).
+    index_reversed: u32,
+    uses_sobol: bool,
+    /// The keys of the current pixel's first dimensions, filled as the
+    /// first sample draws them: every sample of the pixel draws the same
+    /// dimensions, and a key costs two hashes (and its Sobol scrambles
+    /// three more).
+    key_cache: [Option<DimensionKey>; CACHED_KEYS],
+}
+
+/// A dimension's key, the kind it was made for, and the Sobol scrambles
+/// drawn from it.
+#[derive(Clone, Copy, Debug)]
+struct DimensionKey {
+    kind: SamplerKind,
+    key: u64,
+    sobol: SobolScrambles,
 }
 // ANCHOR_END: pixel_sampler
 
@@ -270,6 +285,10 @@ impl PixelSampler {
             tracer_rng: PixelRng::for_pixel(derive_seed(seed, TRACER_PURPOSE), 0, 0),
             index: 0,
             next_dimension: 1,
+            index_reversed: 0,
+            uses_sobol: std::iter::once(kind)
+                .chain(overrides.kinds())
+                .any(|kind| kind == SamplerKind::Sobol),
             key_cache: [None; CACHED_KEYS],
         }
     }
@@ -297,6 +316,9 @@ impl PixelSampler {
         debug_assert!(index < self.spp);
         self.index = index;
         self.next_dimension = 1;
+        if self.uses_sobol {
+            self.index_reversed = index.reverse_bits();
+        }
         let k = self.strata_per_axis;
         match self.kind {
             SamplerKind::Independent => {
@@ -308,9 +330,10 @@ impl PixelSampler {
             SamplerKind::Stratified | SamplerKind::FixedPattern => {
                 super::stratified_2d(index, k, &mut self.film_rng)
             }
-            SamplerKind::Sobol => {
-                sobol::sample_2d(self.dimension_key(SamplerKind::Sobol, 0), index)
-            }
+            SamplerKind::Sobol => sobol::sample_2d(
+                &self.dimension_key(SamplerKind::Sobol, 0).sobol,
+                self.index_reversed,
+            ),
         }
     }
     // ANCHOR_END: start_sample
@@ -322,22 +345,23 @@ impl PixelSampler {
         let (index, k) = (self.index, self.strata_per_axis);
         match self.overrides.kind(self.kind, purpose) {
             SamplerKind::Independent => independent::sample_2d(
-                self.dimension_key(SamplerKind::Independent, dimension),
+                self.dimension_key(SamplerKind::Independent, dimension).key,
                 index,
             ),
             SamplerKind::Stratified => stratified::sample_2d(
-                self.dimension_key(SamplerKind::Stratified, dimension),
+                self.dimension_key(SamplerKind::Stratified, dimension).key,
                 index,
                 k,
             ),
             SamplerKind::FixedPattern => stratified::sample_2d(
-                self.dimension_key(SamplerKind::FixedPattern, dimension),
+                self.dimension_key(SamplerKind::FixedPattern, dimension).key,
                 index,
                 k,
             ),
-            SamplerKind::Sobol => {
-                sobol::sample_2d(self.dimension_key(SamplerKind::Sobol, dimension), index)
-            }
+            SamplerKind::Sobol => sobol::sample_2d(
+                &self.dimension_key(SamplerKind::Sobol, dimension).sobol,
+                self.index_reversed,
+            ),
         }
     }
 
@@ -358,22 +382,23 @@ impl PixelSampler {
         let index = self.index % count;
         match self.overrides.kind(self.kind, purpose) {
             SamplerKind::Independent => independent::sample_1d(
-                self.dimension_key(SamplerKind::Independent, dimension),
+                self.dimension_key(SamplerKind::Independent, dimension).key,
                 index,
             ),
             SamplerKind::Stratified => stratified::sample_1d(
-                self.dimension_key(SamplerKind::Stratified, dimension),
+                self.dimension_key(SamplerKind::Stratified, dimension).key,
                 index,
                 count,
             ),
             SamplerKind::FixedPattern => stratified::sample_1d(
-                self.dimension_key(SamplerKind::FixedPattern, dimension),
+                self.dimension_key(SamplerKind::FixedPattern, dimension).key,
                 index,
                 count,
             ),
-            SamplerKind::Sobol => {
-                sobol::sample_1d(self.dimension_key(SamplerKind::Sobol, dimension), index)
-            }
+            SamplerKind::Sobol => sobol::sample_1d(
+                &self.dimension_key(SamplerKind::Sobol, dimension).sobol,
+                index.reverse_bits(),
+            ),
         }
     }
     // ANCHOR_END: next_dimension
@@ -419,27 +444,32 @@ impl PixelSampler {
     /// The key of `dimension` for `kind` in the current pixel: everything
     /// its values depend on but the sample index. The fixed pattern's
     /// ignores the pixel, so every pixel gets the same points.
-    fn dimension_key(&mut self, kind: SamplerKind, dimension: u32) -> u64 {
+    fn dimension_key(&mut self, kind: SamplerKind, dimension: u32) -> DimensionKey {
         let Some(slot) = self.key_cache.get_mut(dimension as usize) else {
             return self.computed_key(kind, dimension);
         };
         match *slot {
-            Some((cached_kind, key)) if cached_kind == kind => key,
+            Some(cached) if cached.kind == kind => cached,
             _ => {
-                let key = self.computed_key(kind, dimension);
-                self.key_cache[dimension as usize] = Some((kind, key));
-                key
+                let computed = self.computed_key(kind, dimension);
+                self.key_cache[dimension as usize] = Some(computed);
+                computed
             }
         }
     }
 
     /// [`Self::dimension_key`], computed.
-    fn computed_key(&self, kind: SamplerKind, dimension: u32) -> u64 {
+    fn computed_key(&self, kind: SamplerKind, dimension: u32) -> DimensionKey {
         let pixel = match kind {
             SamplerKind::FixedPattern => 0,
             _ => self.pixel_hash,
         };
-        mix64(self.family_seeds[kind as usize] ^ pixel ^ mix64(dimension as u64 + 1))
+        let key = mix64(self.family_seeds[kind as usize] ^ pixel ^ mix64(dimension as u64 + 1));
+        let sobol = match kind {
+            SamplerKind::Sobol => SobolScrambles::new(key),
+            _ => SobolScrambles::default(),
+        };
+        DimensionKey { kind, key, sobol }
     }
 }
 

@@ -28,27 +28,44 @@ use crate::math::Vec2;
 use sobol_burley::parts::{hash, owen_scramble_rev, u32_to_f32_norm};
 
 // ANCHOR: sobol_strategy
-/// Sample `index` of the 2D dimension whose key is `key`: the crate's
+/// Sample `index` of the 2D dimension whose scrambles are `scrambles`,
+/// given the index with its bits mirrored: the crate's
 /// `sample_4d(index, 0, key)` in its first two coordinates.
-pub(super) fn sample_2d(key: u64, index: u32) -> Vec2 {
-    let seed = key as u32;
-    let [first, second] = first_two_sobol_dimensions(shuffled_index(index, seed));
-    // Each coordinate's own Owen scramble, as the crate derives it.
-    let seed = seed.wrapping_mul(SCRAMBLE_MULTIPLIER);
+pub(super) fn sample_2d(scrambles: &SobolScrambles, index_reversed: u32) -> Vec2 {
+    let [first, second] = first_two_sobol_dimensions(shuffled_index(scrambles, index_reversed));
     Vec2::new(
-        scrambled(first, seed ^ DIMENSION_SALTS[0]),
-        scrambled(second, seed ^ DIMENSION_SALTS[1]),
+        scrambled(first, scrambles.coordinates[0]),
+        scrambled(second, scrambles.coordinates[1]),
     )
 }
 
-/// Sample `index` of a 1D dimension: the crate's `sample(index, 0, key)`.
-pub(super) fn sample_1d(key: u64, index: u32) -> f32 {
-    let seed = key as u32;
-    let [first, _] = first_two_sobol_dimensions(shuffled_index(index, seed));
-    scrambled(
-        first,
-        seed.wrapping_mul(SCRAMBLE_MULTIPLIER) ^ DIMENSION_SALTS[0],
-    )
+/// Sample `index` of a 1D dimension, given its index mirrored: the crate's
+/// `sample(index, 0, key)`.
+pub(super) fn sample_1d(scrambles: &SobolScrambles, index_reversed: u32) -> f32 {
+    let [first, _] = first_two_sobol_dimensions(shuffled_index(scrambles, index_reversed));
+    scrambled(first, scrambles.coordinates[0])
+}
+
+/// The three hashes a dimension's points draw from its key: Burley's index
+/// shuffle, which gives each key a statistically independent sequence, and
+/// each coordinate's Owen scramble. They depend on the key alone, so a
+/// pixel computes them once per dimension rather than once per sample.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(super) struct SobolScrambles {
+    index: u32,
+    coordinates: [u32; 2],
+}
+
+impl SobolScrambles {
+    /// The scrambles `sobol_burley` derives from the seed `key as u32`.
+    pub(super) fn new(key: u64) -> Self {
+        let seed = key as u32;
+        let coordinate_seed = seed.wrapping_mul(SCRAMBLE_MULTIPLIER);
+        Self {
+            index: hash(seed ^ INDEX_SALT),
+            coordinates: DIMENSION_SALTS.map(|salt| hash(coordinate_seed ^ salt)),
+        }
+    }
 }
 // ANCHOR_END: sobol_strategy
 
@@ -58,18 +75,18 @@ const INDEX_SALT: u32 = 0x79c6_8e4a;
 const SCRAMBLE_MULTIPLIER: u32 = 0x9c8f_2d3b;
 const DIMENSION_SALTS: [u32; 2] = [0x912f_69ba, 0x174f_18ab];
 
-/// The sample index, bit-reversed and Owen-scrambled by the seed: Burley's
-/// shuffle, which gives each seed a statistically independent sequence.
+/// The sample index, bit-reversed and Owen-scrambled by the dimension's
+/// index scramble: Burley's shuffle.
 #[inline]
-fn shuffled_index(index: u32, seed: u32) -> u32 {
-    debug_assert!(index < 1 << 16);
-    owen_scramble_rev(index.reverse_bits(), hash(seed ^ INDEX_SALT))
+fn shuffled_index(scrambles: &SobolScrambles, index_reversed: u32) -> u32 {
+    debug_assert!(index_reversed & 0xffff == 0, "the index is below 2^16");
+    owen_scramble_rev(index_reversed, scrambles.index)
 }
 
 /// A point's bit-reversed Owen scramble, undone and made a float in [0, 1).
 #[inline]
-fn scrambled(sobol_reversed: u32, scramble_seed: u32) -> f32 {
-    u32_to_f32_norm(owen_scramble_rev(sobol_reversed, hash(scramble_seed)).reverse_bits())
+fn scrambled(sobol_reversed: u32, scramble: u32) -> f32 {
+    u32_to_f32_norm(owen_scramble_rev(sobol_reversed, scramble).reverse_bits())
 }
 
 // ANCHOR: first_two_sobol_dimensions
@@ -116,14 +133,18 @@ mod tests {
         for key in keys {
             for index in 0..1 << 16 {
                 let [x, y, _, _] = sobol_burley::sample_4d(index, 0, key as u32);
-                let point = sample_2d(key, index);
+                let scrambles = SobolScrambles::new(key);
+                let point = sample_2d(&scrambles, index.reverse_bits());
                 assert_eq!(
                     (point.x.to_bits(), point.y.to_bits()),
                     (x.to_bits(), y.to_bits()),
                     "key {key:#x}, index {index}"
                 );
                 let single = sobol_burley::sample(index, 0, key as u32);
-                assert_eq!(sample_1d(key, index).to_bits(), single.to_bits());
+                assert_eq!(
+                    sample_1d(&scrambles, index.reverse_bits()).to_bits(),
+                    single.to_bits()
+                );
             }
         }
     }
