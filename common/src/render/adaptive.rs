@@ -21,7 +21,8 @@
 //! so the neighbours are a good guide, and pooled they measure it even
 //! from one pilot sample each (then it is how much neighbouring pixels
 //! differ, Whitted's test). The second pass continues a Sobol pixel's
-//! sequence and draws a fresh set, seeded apart, for the other samplers.
+//! sequence, to a total that is a power of two (a complete net), and draws
+//! a fresh set, seeded apart, for the other samplers.
 
 use super::{Progress, Render, RenderSettings, progress_bar};
 use crate::film::{Film, Moments, PixelAccumulator};
@@ -43,18 +44,24 @@ const SCORE_FLOOR: f64 = 0.1;
 /// pass: a few extreme pixels cannot swallow the budget.
 const MAX_SHARE: u32 = 16;
 
+/// At most this many rescalings of the shares to make the rounded counts
+/// spend the budget (to within a thousandth); each is one pass over the
+/// pixels, and two or three usually suffice.
+const BUDGET_FIT_STEPS: usize = 8;
+
 // ANCHOR: adaptive_counts
 /// The second pass's samples for each pixel, from the pilot's samples
 /// (`pilot[p]`, row-major, `width` per row): the budget of `total` samples
 /// is shared in proportion to each pixel's score, the spread of all its
 /// eight neighbours' pilot samples pooled (plus a floor), and each share
-/// is rounded to a count the sampler accepts (`valid`).
+/// is rounded to a count the sampler accepts (`valid`, from a share to a
+/// count). The shares are then scaled until the rounded counts spend the
+/// budget, since a coarse rounding (to powers of two) can move their sum.
 fn second_pass_counts(
     pilot: &[PixelAccumulator],
     width: usize,
     total: u64,
-    max_count: u32,
-    valid: impl Fn(u32) -> u32,
+    valid: impl Fn(f64) -> u32 + Sync,
 ) -> Vec<u32> {
     let height = pilot.len() / width.max(1);
     let moments: Vec<Moments> = pilot.iter().map(PixelAccumulator::moments).collect();
@@ -73,20 +80,30 @@ fn second_pass_counts(
         })
         .collect();
     let mean = scores.iter().sum::<f64>() / scores.len().max(1) as f64;
-    let floor = SCORE_FLOOR * mean;
-    let sum: f64 = scores.iter().map(|s| s + floor).sum();
-    scores
-        .iter()
-        .map(|&score| {
-            // All spreads zero (a flat image): the budget evenly.
-            let share = if sum > 0.0 {
-                total as f64 * (score + floor) / sum
-            } else {
-                total as f64 / scores.len().max(1) as f64
-            };
-            valid(share.round().min(max_count as f64) as u32)
-        })
-        .collect()
+    // All spreads zero (a flat image): the budget evenly.
+    let floor = if mean > 0.0 { SCORE_FLOOR * mean } else { 1.0 };
+    let weights: Vec<f64> = scores.iter().map(|score| score + floor).collect();
+    let counts_at = |scale: f64| -> (Vec<u32>, u64) {
+        let counts: Vec<u32> = weights.par_iter().map(|w| valid(scale * w)).collect();
+        let spent = counts.iter().map(|&n| n as u64).sum();
+        (counts, spent)
+    };
+    let miss = |spent: u64| spent.abs_diff(total);
+    let mut scale = total as f64 / weights.iter().sum::<f64>();
+    let (mut best, mut best_spent) = counts_at(scale);
+    let mut spent = best_spent;
+    for _ in 0..BUDGET_FIT_STEPS {
+        if spent == 0 || miss(best_spent) <= total / 1000 {
+            break;
+        }
+        scale *= total as f64 / spent as f64;
+        let (counts, now) = counts_at(scale);
+        spent = now;
+        if miss(now) < miss(best_spent) {
+            (best, best_spent) = (counts, now);
+        }
+    }
+    best
 }
 // ANCHOR_END: adaptive_counts
 
@@ -102,20 +119,37 @@ const NEIGHBOURS: [(isize, isize); 8] = [
     (1, 1),
 ];
 
-/// The number of samples nearest to `n` (at most `max`) that the
-/// settings' samplers accept: a perfect square for those that tile the
-/// pixel, `n` for the others.
-fn nearest_valid(settings: &RenderSettings, n: u32, max: u32) -> u32 {
+// ANCHOR: valid_count
+/// The second-pass count nearest to `share` (at most `max`) that the
+/// settings' samplers accept, for a pixel whose pilot took `pilot`.
+///
+/// - A perfect square for the samplers that tile the pixel: the second
+///   pass is a fresh `k × k` pattern.
+/// - For a Sobol sequence that the second pass continues, a count that
+///   makes the pixel's total a power of two (the nearest, by ratio): only
+///   then are its points a complete (0, m, 2)-net, and a net cut short is
+///   stratified much worse (compare the reports' Sobol rows with
+///   `adaptive spp` before and after this rounding: it is most of their
+///   gain over uniform Sobol).
+/// - Any count otherwise.
+fn valid_count(settings: &RenderSettings, pilot: u32, share: f64, max: u32) -> u32 {
+    let share = share.clamp(0.0, max as f64);
     if settings.needs_square_spp() {
-        let mut k = (n as f64).sqrt().round() as u32;
+        let mut k = share.sqrt().round() as u32;
         if k * k > max {
             k -= 1;
         }
         k * k
+    } else if extends_its_sequence(settings) {
+        let total = pilot as f64 + share;
+        let largest = (pilot + max).ilog2();
+        let nearest = total.log2().round().clamp(0.0, largest as f64) as u32;
+        (1u32 << nearest).saturating_sub(pilot)
     } else {
-        n.min(max)
+        share.round() as u32
     }
 }
+// ANCHOR_END: valid_count
 
 /// True if every dimension's points are a function of the sample index
 /// alone, whatever the pixel's count: Sobol, and the independent kind
@@ -161,8 +195,8 @@ where
 
     let budget = (settings.spp - pilot) as u64 * (width * height) as u64;
     let max_count = (MAX_SHARE * settings.spp).min(super::MAX_SPP - pilot);
-    let counts = second_pass_counts(&pixels, width, budget, max_count, |n| {
-        nearest_valid(settings, n, max_count)
+    let counts = second_pass_counts(&pixels, width, budget, |share| {
+        valid_count(settings, pilot, share, max_count)
     });
     // Sobol points do not depend on the pixel's sample count, so the second
     // pass continues the pilot's sequence: a pixel's samples are then the
@@ -249,6 +283,12 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sampling::SamplerKind;
+
+    /// A share rounded to the nearest count.
+    fn rounded(share: f64) -> u32 {
+        share.round() as u32
+    }
 
     /// A pixel whose pilot samples are `samples`.
     fn pixel(samples: &[f32]) -> PixelAccumulator {
@@ -262,11 +302,11 @@ mod tests {
     #[test]
     fn a_pixels_count_does_not_depend_on_its_own_samples() {
         let mut pilot = vec![pixel(&[1.0, 1.1]); 5 * 4];
-        let before = second_pass_counts(&pilot, 5, 1000, 10_000, |n| n);
+        let before = second_pass_counts(&pilot, 5, 1000, rounded);
         // Pixel (2, 1) becomes very noisy: its neighbours get more, it does not.
         let centre = 5 + 2;
         pilot[centre] = pixel(&[0.0, 9.0]);
-        let after = second_pass_counts(&pilot, 5, 1000, 10_000, |n| n);
+        let after = second_pass_counts(&pilot, 5, 1000, rounded);
         let neighbours = [1, 2, 3, 6, 8, 11, 12, 13];
         for p in neighbours {
             assert!(
@@ -291,7 +331,7 @@ mod tests {
         let pilot: Vec<PixelAccumulator> = (0..8 * 6)
             .map(|p| pixel(&[if p % 8 < 4 { 0.0 } else { 1.0 }]))
             .collect();
-        let counts = second_pass_counts(&pilot, 8, 8 * 6 * 4, 1000, |n| n);
+        let counts = second_pass_counts(&pilot, 8, 8 * 6 * 4, rounded);
         for row in counts.chunks(8) {
             assert!(row[3] > 4 * row[0] && row[4] > 4 * row[7], "{row:?}");
         }
@@ -300,14 +340,25 @@ mod tests {
     #[test]
     fn the_budget_is_shared_and_rounded_to_valid_counts() {
         let pilot: Vec<PixelAccumulator> = (0..64).map(|p| pixel(&[0.0, (p % 7) as f32])).collect();
-        let square = |n: u32| ((n as f64).sqrt().round() as u32).pow(2);
-        let counts = second_pass_counts(&pilot, 8, 64 * 48, 1000, square);
-        assert!(counts.iter().all(|&n| square(n) == n));
+        let square = |share: f64| (share.sqrt().round() as u32).pow(2);
+        let counts = second_pass_counts(&pilot, 8, 64 * 48, square);
+        assert!(counts.iter().all(|&n| square(n as f64) == n));
         let total: u32 = counts.iter().sum();
-        // Rounding to squares moves the total, but not far.
-        assert!((2400..=3800).contains(&total), "total {total}");
+        // Rounding to squares would move the total; the shares are scaled
+        // until it spends the budget (64 x 48 = 3072) closely.
+        assert!((3000..=3150).contains(&total), "total {total}");
+        // So does rounding each pixel's total to a power of two, coarser.
+        let pilot_spp = 4;
+        let power_of_two = |share: f64| {
+            let total = (pilot_spp as f64 + share).log2().round() as u32;
+            (1u32 << total) - pilot_spp
+        };
+        let counts = second_pass_counts(&pilot, 8, 64 * 48, power_of_two);
+        assert!(counts.iter().all(|&n| (n + pilot_spp).is_power_of_two()));
+        let total: u32 = counts.iter().sum();
+        assert!((2900..=3250).contains(&total), "total {total}");
         // A flat image shares the budget evenly.
-        let flat = second_pass_counts(&[pixel(&[0.5, 0.5]); 64], 8, 64 * 48, 1000, |n| n);
+        let flat = second_pass_counts(&[pixel(&[0.5, 0.5]); 64], 8, 64 * 48, rounded);
         assert!(flat.iter().all(|&n| n == 48), "{flat:?}");
     }
 
@@ -357,7 +408,47 @@ mod tests {
     fn no_pixel_takes_more_than_the_cap() {
         let mut pilot = vec![pixel(&[0.0, 0.0]); 9];
         pilot[0] = pixel(&[0.0, 1.0]);
-        let counts = second_pass_counts(&pilot, 3, 1_000_000, 100, |n| n);
-        assert!(counts.iter().all(|&n| n <= 100), "{counts:?}");
+        for sampler in [
+            SamplerKind::Stratified,
+            SamplerKind::Sobol,
+            SamplerKind::Independent,
+        ] {
+            let settings = RenderSettings {
+                sampler,
+                ..RenderSettings::default()
+            };
+            let counts = second_pass_counts(&pilot, 3, 1_000_000, |share| {
+                valid_count(&settings, 4, share, 100)
+            });
+            assert!(counts.iter().all(|&n| n <= 100), "{sampler}: {counts:?}");
+        }
+    }
+
+    #[test]
+    fn valid_counts_are_squares_or_complete_sobol_nets() {
+        let with = |sampler| RenderSettings {
+            sampler,
+            ..RenderSettings::default()
+        };
+        let (stratified, sobol) = (with(SamplerKind::Stratified), with(SamplerKind::Sobol));
+        for share in [0.0, 0.4, 1.0, 2.5, 7.0, 11.9, 12.1, 40.0, 1e6, -3.0] {
+            let square = valid_count(&stratified, 4, share, 400);
+            assert_eq!(square.isqrt().pow(2), square, "share {share}");
+            // The pixel's total (its pilot of 4 included) is a power of two.
+            let count = valid_count(&sobol, 4, share, 400);
+            assert!(
+                (4 + count).is_power_of_two() && count <= 400,
+                "share {share}: {count}"
+            );
+        }
+        // Nearest by ratio: 4 + 7 = 11 is nearer 8 than 16 that way
+        // (11 / 8 < 16 / 11), 4 + 20 = 24 nearer 32 than 16.
+        assert_eq!(valid_count(&sobol, 4, 7.0, 400), 4);
+        assert_eq!(valid_count(&sobol, 4, 20.0, 400), 28);
+        // A pilot that is not a power of two (spp 20 or 48): the total is
+        // completed to a net, or left at the pilot where that is nearer.
+        assert_eq!(valid_count(&sobol, 12, 0.0, 400), 4);
+        assert_eq!(valid_count(&sobol, 5, 0.0, 400), 0);
+        assert_eq!(valid_count(&sobol, 5, 1.0, 400), 3);
     }
 }
