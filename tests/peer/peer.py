@@ -58,10 +58,20 @@ CONFIGURATIONS = {
         ("`--adaptive-spp --sampler sobol`", ["--adaptive-spp", "--sampler", "sobol"]),
     ],
 }
-#: Our spp ladder (perfect squares, for the stratified sampler).
-OUR_SPP = [4, 16, 64, 256, 1024]
+#: Our spp ladders, dense enough that the log-log line between two rungs
+#: follows the error curve: perfect squares for the stratified sampler, and
+#: powers of two for Sobol (the counts whose points are a complete net).
+SQUARE_SPP = [4, 9, 16, 36, 64, 144, 256, 576, 1024]
+POWER_OF_TWO_SPP = [4, 8, 16, 32, 64, 128, 256, 512, 1024]
 #: The spp at which Mitsuba sets the targets.
 TARGET_SPP = [16, 256]
+
+
+def ladder(flags):
+    """The spp ladder of a configuration: powers of two for Sobol, squares
+    for the stratified sampler (the default)."""
+    sobol = any(a == "sobol" and b == "--sampler" for b, a in zip(flags, flags[1:]))
+    return POWER_OF_TWO_SPP if sobol else SQUARE_SPP
 
 
 def parse_arguments():
@@ -274,13 +284,18 @@ def main():
 
     # Interleaved: every seed renders every point of both renderers in turn.
     mitsuba_runs = {spp: [] for spp in TARGET_SPP}
-    our_runs = {(name, spp): [] for name, _ in configurations for spp in OUR_SPP}
+    our_runs = {
+        (name, spp): [] for name, flags in configurations for spp in ladder(flags)
+    }
+    every_spp = sorted(set(SQUARE_SPP) | set(POWER_OF_TWO_SPP))
     for seed in range(args.seeds):
-        for spp in OUR_SPP:
+        for spp in every_spp:
             if spp in TARGET_SPP:
                 image, seconds = mitsuba.render(description, width, height, spp, seed)
                 mitsuba_runs[spp].append((seconds, mitsuba.rmse(image, reference)))
             for name, flags in configurations:
+                if spp not in ladder(flags):
+                    continue
                 image, seconds = ours.render(mitsuba, flags, spp, seed)
                 our_runs[name, spp].append((seconds, mitsuba.rmse(image, reference)))
             print(f"seed {seed}, {spp} spp done", file=sys.stderr)
@@ -304,13 +319,16 @@ def main():
         "| RMSE | " + " | ".join(f"{targets[s][1]:.5f}" for s in TARGET_SPP) + " |",
         "",
         "Time to reach Mitsuba's RMSE, as a ratio ours / Mitsuba (below 1 is faster;"
-        " * extrapolated beyond our spp ladder):",
+        " * extrapolated beyond our spp ladder). Each is interpolated on a log-log line"
+        " between the two rungs that bracket it: our stratified configurations run at"
+        f" {', '.join(map(str, SQUARE_SPP))} spp, our Sobol ones at"
+        f" {', '.join(map(str, POWER_OF_TWO_SPP))}:",
         "",
         "| ours | " + " | ".join(f"to {spp}-spp RMSE" for spp in TARGET_SPP) + " |",
         "| --- | " + " | ".join("---" for _ in TARGET_SPP) + " |",
     ]
-    for name, _ in configurations:
-        points = [median(our_runs[name, spp]) for spp in OUR_SPP]
+    for name, flags in configurations:
+        points = [median(our_runs[name, spp]) for spp in ladder(flags)]
         cells = []
         for spp in TARGET_SPP:
             seconds, extrapolated = time_to_reach(points, targets[spp][1])

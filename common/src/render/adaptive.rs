@@ -44,6 +44,11 @@ const SCORE_FLOOR: f64 = 0.1;
 /// pass: a few extreme pixels cannot swallow the budget.
 const MAX_SHARE: u32 = 16;
 
+/// The smallest pilot worth its samples: below four per pixel, the
+/// neighbours' pooled spread guides the second pass too poorly to gain
+/// (a perfect square, so valid for every sampler).
+const MIN_PILOT: u32 = 4;
+
 /// At most this many rescalings of the shares to make the rounded counts
 /// spend the budget (to within a thousandth); each is one pass over the
 /// pixels, and two or three usually suffice.
@@ -119,37 +124,61 @@ const NEIGHBOURS: [(isize, isize); 8] = [
     (1, 1),
 ];
 
-// ANCHOR: valid_count
-/// The second-pass count nearest to `share` (at most `max`) that the
-/// settings' samplers accept, for a pixel whose pilot took `pilot`.
-///
-/// - A perfect square for the samplers that tile the pixel: the second
-///   pass is a fresh `k × k` pattern.
-/// - For a Sobol sequence that the second pass continues, a count that
-///   makes the pixel's total a power of two (the nearest, by ratio): only
-///   then are its points a complete (0, m, 2)-net, and a net cut short is
-///   stratified much worse (compare the reports' Sobol rows with
-///   `adaptive spp` before and after this rounding: it is most of their
-///   gain over uniform Sobol).
-/// - Any count otherwise.
-fn valid_count(settings: &RenderSettings, pilot: u32, share: f64, max: u32) -> u32 {
-    let share = share.clamp(0.0, max as f64);
-    if settings.needs_square_spp() {
-        let mut k = share.sqrt().round() as u32;
-        if k * k > max {
-            k -= 1;
+// ANCHOR: count_rounding
+/// How a pixel's second-pass count is rounded, so that the sampler accepts
+/// it and its points stay well spread.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Rounding {
+    /// A perfect square, for the samplers that tile the pixel: the second
+    /// pass is a fresh `k × k` pattern.
+    Square,
+    /// For a Sobol sequence that the second pass continues, a count that
+    /// makes the pixel's total a power of two (the nearest, by ratio):
+    /// only then are its points a complete (0, m, 2)-net, and a net cut
+    /// short is stratified worse.
+    PowerOfTwoTotal,
+    /// Any count, for independent samples.
+    Any,
+}
+
+impl Rounding {
+    fn of(settings: &RenderSettings) -> Self {
+        if settings.needs_square_spp() {
+            Rounding::Square
+        } else if extends_its_sequence(settings) {
+            Rounding::PowerOfTwoTotal
+        } else {
+            Rounding::Any
         }
-        k * k
-    } else if extends_its_sequence(settings) {
-        let total = pilot as f64 + share;
-        let largest = (pilot + max).ilog2();
-        let nearest = total.log2().round().clamp(0.0, largest as f64) as u32;
-        (1u32 << nearest).saturating_sub(pilot)
-    } else {
-        share.round() as u32
+    }
+
+    /// The count nearest to `share`, at most `max`, for a pixel whose pilot
+    /// took `pilot` samples.
+    fn count(self, pilot: u32, share: f64, max: u32) -> u32 {
+        let share = share.clamp(0.0, max as f64);
+        match self {
+            Rounding::Square => {
+                let mut k = share.sqrt().round() as u32;
+                if k * k > max {
+                    k -= 1;
+                }
+                k * k
+            }
+            Rounding::PowerOfTwoTotal => {
+                // Of the powers of two below and above the total, the nearer
+                // by ratio: the one above once total / below >= 2 below / total.
+                let total = pilot as f64 + share;
+                let below = 1u32 << (total as u32).ilog2();
+                let above_is_nearer = total * total >= 2.0 * below as f64 * below as f64;
+                let nearest = if above_is_nearer { 2 * below } else { below };
+                let largest = 1u32 << (pilot + max).ilog2();
+                nearest.min(largest).saturating_sub(pilot)
+            }
+            Rounding::Any => share.round() as u32,
+        }
     }
 }
-// ANCHOR_END: valid_count
+// ANCHOR_END: count_rounding
 
 /// True if every dimension's points are a function of the sample index
 /// alone, whatever the pixel's count: Sobol, and the independent kind
@@ -164,13 +193,20 @@ fn extends_its_sequence(settings: &RenderSettings) -> bool {
 }
 
 /// The pilot's samples per pixel under `--adaptive-spp`: a quarter of
-/// `spp`, as a valid count (at least one).
+/// `spp`, as a valid count, but at least [`MIN_PILOT`] where that is at
+/// most half of `spp` (and at least one).
 pub fn pilot_spp(settings: &RenderSettings) -> u32 {
-    if settings.needs_square_spp() {
-        (settings.strata_per_axis() / 2).max(1).pow(2)
+    let quarter = if settings.needs_square_spp() {
+        (settings.strata_per_axis() / 2).pow(2)
     } else {
-        (settings.spp / 4).max(1)
-    }
+        settings.spp / 4
+    };
+    let floor = if 2 * MIN_PILOT <= settings.spp {
+        MIN_PILOT
+    } else {
+        1
+    };
+    quarter.max(floor)
 }
 
 // ANCHOR: adaptive_render
@@ -195,8 +231,9 @@ where
 
     let budget = (settings.spp - pilot) as u64 * (width * height) as u64;
     let max_count = (MAX_SHARE * settings.spp).min(super::MAX_SPP - pilot);
+    let rounding = Rounding::of(settings);
     let counts = second_pass_counts(&pixels, width, budget, |share| {
-        valid_count(settings, pilot, share, max_count)
+        rounding.count(pilot, share, max_count)
     });
     // Sobol points do not depend on the pixel's sample count, so the second
     // pass continues the pilot's sequence: a pixel's samples are then the
@@ -417,25 +454,31 @@ mod tests {
                 sampler,
                 ..RenderSettings::default()
             };
-            let counts = second_pass_counts(&pilot, 3, 1_000_000, |share| {
-                valid_count(&settings, 4, share, 100)
-            });
+            let rounding = Rounding::of(&settings);
+            let counts =
+                second_pass_counts(&pilot, 3, 1_000_000, |share| rounding.count(4, share, 100));
             assert!(counts.iter().all(|&n| n <= 100), "{sampler}: {counts:?}");
         }
     }
 
     #[test]
     fn valid_counts_are_squares_or_complete_sobol_nets() {
-        let with = |sampler| RenderSettings {
-            sampler,
-            ..RenderSettings::default()
+        let rounding = |sampler| {
+            Rounding::of(&RenderSettings {
+                sampler,
+                ..RenderSettings::default()
+            })
         };
-        let (stratified, sobol) = (with(SamplerKind::Stratified), with(SamplerKind::Sobol));
+        let (stratified, sobol) = (
+            rounding(SamplerKind::Stratified),
+            rounding(SamplerKind::Sobol),
+        );
+        assert_eq!(rounding(SamplerKind::Independent), Rounding::Any);
         for share in [0.0, 0.4, 1.0, 2.5, 7.0, 11.9, 12.1, 40.0, 1e6, -3.0] {
-            let square = valid_count(&stratified, 4, share, 400);
+            let square = stratified.count(4, share, 400);
             assert_eq!(square.isqrt().pow(2), square, "share {share}");
             // The pixel's total (its pilot of 4 included) is a power of two.
-            let count = valid_count(&sobol, 4, share, 400);
+            let count = sobol.count(4, share, 400);
             assert!(
                 (4 + count).is_power_of_two() && count <= 400,
                 "share {share}: {count}"
@@ -443,12 +486,12 @@ mod tests {
         }
         // Nearest by ratio: 4 + 7 = 11 is nearer 8 than 16 that way
         // (11 / 8 < 16 / 11), 4 + 20 = 24 nearer 32 than 16.
-        assert_eq!(valid_count(&sobol, 4, 7.0, 400), 4);
-        assert_eq!(valid_count(&sobol, 4, 20.0, 400), 28);
+        assert_eq!(sobol.count(4, 7.0, 400), 4);
+        assert_eq!(sobol.count(4, 20.0, 400), 28);
         // A pilot that is not a power of two (spp 20 or 48): the total is
         // completed to a net, or left at the pilot where that is nearer.
-        assert_eq!(valid_count(&sobol, 12, 0.0, 400), 4);
-        assert_eq!(valid_count(&sobol, 5, 0.0, 400), 0);
-        assert_eq!(valid_count(&sobol, 5, 1.0, 400), 3);
+        assert_eq!(sobol.count(12, 0.0, 400), 4);
+        assert_eq!(sobol.count(5, 0.0, 400), 0);
+        assert_eq!(sobol.count(5, 1.0, 400), 3);
     }
 }
