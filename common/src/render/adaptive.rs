@@ -44,9 +44,9 @@ const SCORE_FLOOR: f64 = 0.1;
 /// pass: a few extreme pixels cannot swallow the budget.
 const MAX_SHARE: u32 = 16;
 
-/// The smallest pilot worth its samples: below four per pixel, the
-/// neighbours' pooled spread guides the second pass too poorly to gain
-/// (a perfect square, so valid for every sampler).
+/// The pilot a render of 8 spp or more never goes below: from one or two
+/// samples per pixel, the neighbours' pooled spread guides the second pass
+/// poorly (a perfect square, so valid for every sampler).
 const MIN_PILOT: u32 = 4;
 
 /// At most this many rescalings of the shares to make the rounded counts
@@ -193,18 +193,19 @@ fn extends_its_sequence(settings: &RenderSettings) -> bool {
 }
 
 /// The pilot's samples per pixel under `--adaptive-spp`: a quarter of
-/// `spp`, as a valid count, but at least [`MIN_PILOT`] where that is at
-/// most half of `spp` (and at least one).
+/// `spp`, as a valid count, but at least [`MIN_PILOT`] or half of `spp`,
+/// whichever is less (and at least one).
 pub fn pilot_spp(settings: &RenderSettings) -> u32 {
     let quarter = if settings.needs_square_spp() {
         (settings.strata_per_axis() / 2).pow(2)
     } else {
         settings.spp / 4
     };
-    let floor = if 2 * MIN_PILOT <= settings.spp {
-        MIN_PILOT
+    let floor = MIN_PILOT.min(settings.spp / 2).max(1);
+    let floor = if settings.needs_square_spp() {
+        floor.isqrt().pow(2)
     } else {
-        1
+        floor
     };
     quarter.max(floor)
 }
@@ -458,6 +459,38 @@ mod tests {
             let counts =
                 second_pass_counts(&pilot, 3, 1_000_000, |share| rounding.count(4, share, 100));
             assert!(counts.iter().all(|&n| n <= 100), "{sampler}: {counts:?}");
+        }
+    }
+
+    #[test]
+    fn the_pilot_is_a_quarter_but_at_least_four_or_half() {
+        let pilot = |sampler, spp| {
+            pilot_spp(&RenderSettings {
+                sampler,
+                spp,
+                ..RenderSettings::default()
+            })
+        };
+        let sobol = [
+            (1, 1),
+            (2, 1),
+            (3, 1),
+            (4, 2),
+            (8, 4),
+            (16, 4),
+            (20, 5),
+            (64, 16),
+        ];
+        for (spp, expected) in sobol {
+            assert_eq!(pilot(SamplerKind::Sobol, spp), expected, "sobol, spp {spp}");
+        }
+        let stratified = [(1, 1), (4, 1), (9, 4), (16, 4), (36, 9), (256, 64)];
+        for (spp, expected) in stratified {
+            assert_eq!(
+                pilot(SamplerKind::Stratified, spp),
+                expected,
+                "stratified, spp {spp}"
+            );
         }
     }
 
