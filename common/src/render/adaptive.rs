@@ -378,21 +378,17 @@ mod tests {
     #[test]
     fn the_budget_is_shared_and_rounded_to_valid_counts() {
         let pilot: Vec<PixelAccumulator> = (0..64).map(|p| pixel(&[0.0, (p % 7) as f32])).collect();
-        let square = |share: f64| (share.sqrt().round() as u32).pow(2);
+        let square = |share| Rounding::Square.count(0, share, 1000);
         let counts = second_pass_counts(&pilot, 8, 64 * 48, square);
-        assert!(counts.iter().all(|&n| square(n as f64) == n));
+        assert!(counts.iter().all(|&n| n.isqrt().pow(2) == n));
         let total: u32 = counts.iter().sum();
         // Rounding to squares would move the total; the shares are scaled
         // until it spends the budget (64 x 48 = 3072) closely.
         assert!((3000..=3150).contains(&total), "total {total}");
         // So does rounding each pixel's total to a power of two, coarser.
-        let pilot_spp = 4;
-        let power_of_two = |share: f64| {
-            let total = (pilot_spp as f64 + share).log2().round() as u32;
-            (1u32 << total) - pilot_spp
-        };
+        let power_of_two = |share| Rounding::PowerOfTwoTotal.count(4, share, 1000);
         let counts = second_pass_counts(&pilot, 8, 64 * 48, power_of_two);
-        assert!(counts.iter().all(|&n| (n + pilot_spp).is_power_of_two()));
+        assert!(counts.iter().all(|&n| (n + 4).is_power_of_two()));
         let total: u32 = counts.iter().sum();
         assert!((2900..=3250).contains(&total), "total {total}");
         // A flat image shares the budget evenly.
