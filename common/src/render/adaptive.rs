@@ -50,9 +50,10 @@ const MAX_SHARE: u32 = 16;
 const MIN_PILOT: u32 = 4;
 
 /// At most this many rescalings of the shares to make the rounded counts
-/// spend the budget (to within a thousandth); each is one pass over the
-/// pixels, and two or three usually suffice.
+/// spend the budget, to within one part in `BUDGET_TOLERANCE`; each is one
+/// pass over the pixels, and two or three usually suffice.
 const BUDGET_FIT_STEPS: usize = 8;
+const BUDGET_TOLERANCE: u64 = 500;
 
 // ANCHOR: adaptive_counts
 /// The second pass's samples for each pixel, from the pilot's samples
@@ -88,27 +89,23 @@ fn second_pass_counts(
     // All spreads zero (a flat image): the budget evenly.
     let floor = if mean > 0.0 { SCORE_FLOOR * mean } else { 1.0 };
     let weights: Vec<f64> = scores.iter().map(|score| score + floor).collect();
-    let counts_at = |scale: f64| -> (Vec<u32>, u64) {
-        let counts: Vec<u32> = weights.par_iter().map(|w| valid(scale * w)).collect();
-        let spent = counts.iter().map(|&n| n as u64).sum();
-        (counts, spent)
-    };
+    let spent_at =
+        |scale: f64| -> u64 { weights.par_iter().map(|w| valid(scale * w) as u64).sum() };
     let miss = |spent: u64| spent.abs_diff(total);
     let mut scale = total as f64 / weights.iter().sum::<f64>();
-    let (mut best, mut best_spent) = counts_at(scale);
-    let mut spent = best_spent;
+    let mut spent = spent_at(scale);
+    let (mut best_scale, mut best_spent) = (scale, spent);
     for _ in 0..BUDGET_FIT_STEPS {
-        if spent == 0 || miss(best_spent) <= total / 1000 {
+        if spent == 0 || miss(best_spent) <= total / BUDGET_TOLERANCE {
             break;
         }
         scale *= total as f64 / spent as f64;
-        let (counts, now) = counts_at(scale);
-        spent = now;
-        if miss(now) < miss(best_spent) {
-            (best, best_spent) = (counts, now);
+        spent = spent_at(scale);
+        if miss(spent) < miss(best_spent) {
+            (best_scale, best_spent) = (scale, spent);
         }
     }
-    best
+    weights.par_iter().map(|w| valid(best_scale * w)).collect()
 }
 // ANCHOR_END: adaptive_counts
 
@@ -155,7 +152,8 @@ impl Rounding {
     /// The count nearest to `share`, at most `max`, for a pixel whose pilot
     /// took `pilot` samples.
     fn count(self, pilot: u32, share: f64, max: u32) -> u32 {
-        let share = share.clamp(0.0, max as f64);
+        // `max` and `min` rather than `clamp`, which keeps a NaN.
+        let share = share.max(0.0).min(max as f64);
         match self {
             Rounding::Square => {
                 let mut k = share.sqrt().round() as u32;
@@ -503,7 +501,20 @@ mod tests {
             rounding(SamplerKind::Sobol),
         );
         assert_eq!(rounding(SamplerKind::Independent), Rounding::Any);
-        for share in [0.0, 0.4, 1.0, 2.5, 7.0, 11.9, 12.1, 40.0, 1e6, -3.0] {
+        for share in [
+            0.0,
+            0.4,
+            1.0,
+            2.5,
+            7.0,
+            11.9,
+            12.1,
+            40.0,
+            1e6,
+            -3.0,
+            f64::NAN,
+            f64::INFINITY,
+        ] {
             let square = stratified.count(4, share, 400);
             assert_eq!(square.isqrt().pow(2), square, "share {share}");
             // The pixel's total (its pilot of 4 included) is a power of two.
