@@ -220,6 +220,8 @@ pub struct PixelSampler {
     /// Sobol dimension of the sample starts from (set only if a Sobol
     /// sampler is in use).
     index_reversed: u32,
+    /// Whether any dimension draws Sobol points, which is when
+    /// `index_reversed` is kept.
     uses_sobol: bool,
     /// The keys of the current pixel's first dimensions, filled as the
     /// first sample draws them: every sample of the pixel draws the same
