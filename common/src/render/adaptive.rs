@@ -395,6 +395,33 @@ mod tests {
     }
 
     #[test]
+    fn the_shares_are_scaled_until_coarse_rounding_spends_the_budget() {
+        // A smooth spread of scores over 16 x 16 pixels, whose shares round
+        // (to powers of two, or to squares) to totals up to 29% off the
+        // budget: the fit brings each within 3% (on an image this small one
+        // pixel's step from 8 to 16 samples is 0.6% of the budget).
+        let pilot: Vec<PixelAccumulator> = (0..256)
+            .map(|p| pixel(&[0.0, 1.0 + (p % 16 + p / 16) as f32 / 8.0]))
+            .collect();
+        for per_pixel in [3u64, 5, 12, 20, 28, 60] {
+            let budget = 256 * per_pixel;
+            for (name, rounding, pilot_spp) in [
+                ("power of two", Rounding::PowerOfTwoTotal, 4),
+                ("square", Rounding::Square, 0),
+            ] {
+                let counts = second_pass_counts(&pilot, 16, budget, |share| {
+                    rounding.count(pilot_spp, share, 1000)
+                });
+                let spent: u64 = counts.iter().map(|&n| n as u64).sum();
+                assert!(
+                    spent.abs_diff(budget) * 100 <= 3 * budget,
+                    "{name}, {per_pixel} per pixel: spent {spent} of {budget}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn the_mean_count_is_the_render_s_spp() {
         use crate::render::{Progress, RenderSettings, render};
         use crate::sampling::SamplerKind;
