@@ -39,23 +39,23 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 #: flags it adds.
 CONFIGURATIONS = {
     "soft-shadows": [
-        ("default (adaptive, stratified)", []),
-        ("`--sampler sobol`", ["--sampler", "sobol"]),
+        ("default (Sobol, adaptive spp; adaptive light)", []),
+        ("`--uniform-spp`", ["--uniform-spp"]),
+        ("`--sampler stratified --uniform-spp`", ["--sampler", "stratified", "--uniform-spp"]),
+        ("`--sampler stratified`", ["--sampler", "stratified"]),
         ("`--light-sampling solid_angle`", ["--light-sampling", "solid_angle"]),
         ("`--light-sampling area`", ["--light-sampling", "area"]),
-        ("area, `--sampler sobol`", ["--light-sampling", "area", "--sampler", "sobol"]),
-        ("`--adaptive-spp`", ["--adaptive-spp"]),
-        ("`--adaptive-spp --sampler sobol`", ["--adaptive-spp", "--sampler", "sobol"]),
+        ("area, `--uniform-spp`", ["--light-sampling", "area", "--uniform-spp"]),
     ],
     # Chapter 4 adds the lens points' source to chapter 2's choices (its
     # fixed 16-point pattern needs spp a multiple of 16, which 4 is not).
     "depth-of-field": [
-        ("default (adaptive, stratified)", []),
-        ("`--sampler sobol`", ["--sampler", "sobol"]),
+        ("default (Sobol, adaptive spp; adaptive light)", []),
+        ("`--uniform-spp`", ["--uniform-spp"]),
+        ("`--sampler stratified --uniform-spp`", ["--sampler", "stratified", "--uniform-spp"]),
+        ("`--sampler stratified`", ["--sampler", "stratified"]),
         ("`--lens-sampler independent`", ["--lens-sampler", "independent"]),
         ("`--light-sampling area`", ["--light-sampling", "area"]),
-        ("`--adaptive-spp`", ["--adaptive-spp"]),
-        ("`--adaptive-spp --sampler sobol`", ["--adaptive-spp", "--sampler", "sobol"]),
     ],
 }
 #: Our spp ladders, dense enough that the log-log line between two rungs
@@ -68,10 +68,10 @@ TARGET_SPP = [16, 256]
 
 
 def ladder(flags):
-    """The spp ladder of a configuration: powers of two for Sobol, squares
-    for the stratified sampler (the default)."""
-    sobol = any(a == "sobol" and b == "--sampler" for b, a in zip(flags, flags[1:]))
-    return POWER_OF_TWO_SPP if sobol else SQUARE_SPP
+    """The spp ladder of a configuration: squares for the stratified
+    sampler, powers of two for Sobol (the default of chapters 2 to 5)."""
+    stratified = any(a == "stratified" and b == "--sampler" for b, a in zip(flags, flags[1:]))
+    return SQUARE_SPP if stratified else POWER_OF_TWO_SPP
 
 
 def parse_arguments():
@@ -262,7 +262,11 @@ def main():
     # mean of two independent halves, whose difference measures its noise.
     halves = []
     for seed in (1_000_001, 1_000_002):
-        ours_half, _ = ours.render(mitsuba, [], args.reference_spp, seed)
+        # Stratified and uniform: the plainest of our estimators converges
+        # the reference (2304 = 48 x 48).
+        ours_half, _ = ours.render(
+            mitsuba, ["--sampler", "stratified", "--uniform-spp"], args.reference_spp, seed
+        )
         theirs_half, _ = mitsuba.render(description, width, height, args.reference_spp, seed)
         halves.append((ours_half, theirs_half))
     (ours_a, theirs_a), (ours_b, theirs_b) = halves

@@ -8,6 +8,7 @@ fn main() -> ExitCode {
     let chapter = common::cli::Chapter {
         number: 1,
         binary: "whitted",
+        defaults: common::render::SamplingDefaults::STRATIFIED_UNIFORM,
     };
     common::cli::main(chapter, whitted::render)
 }

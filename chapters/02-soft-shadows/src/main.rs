@@ -11,6 +11,7 @@ fn main() -> ExitCode {
     let chapter = Chapter {
         number: 2,
         binary: "soft-shadows",
+        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
     };
     main_with_flags(
         chapter,

@@ -12,6 +12,7 @@ fn main() -> ExitCode {
     let chapter = Chapter {
         number: 3,
         binary: "rough-reflection",
+        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
     };
     main_with_flags(
         chapter,

@@ -13,13 +13,13 @@ fn main() -> ExitCode {
     let chapter = Chapter {
         number: 4,
         binary: "depth-of-field",
+        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
     };
     main_with_flags(
         chapter,
         |scene, settings, progress, flags: &DepthOfFieldFlags| {
-            let settings = flags.settings(settings)?;
-            let tracer = flags.tracer(&settings)?;
-            Ok(whitted::render_with(&tracer, scene, &settings, progress))
+            let tracer = flags.tracer(settings)?;
+            Ok(whitted::render_with(&tracer, scene, settings, progress))
         },
     )
 }

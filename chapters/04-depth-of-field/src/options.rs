@@ -88,6 +88,11 @@ impl DepthOfFieldFlags {
 }
 
 impl Strategy for DepthOfFieldFlags {
+    /// The lens sampler and the lens samples ([`DepthOfFieldFlags::settings`]).
+    fn adjust_settings(&self, settings: &RenderSettings) -> Result<RenderSettings, String> {
+        self.settings(settings)
+    }
+
     /// Chapter 3's strategy and where the lens points come from.
     fn strategy(&self, settings: &RenderSettings) -> Option<String> {
         let lens = match self.lens_samples.or(settings.lens_samples) {

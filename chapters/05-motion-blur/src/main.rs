@@ -12,15 +12,13 @@ fn main() -> ExitCode {
     let chapter = Chapter {
         number: 5,
         binary: "motion-blur",
+        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
     };
     main_with_flags(
         chapter,
         |scene, settings, progress, flags: &MotionBlurFlags| {
-            let settings = flags.settings(settings)?;
-            let tracer = flags.tracer(&settings)?;
-            Ok(motion_blur::render_with(
-                &tracer, scene, &settings, progress,
-            ))
+            let tracer = flags.tracer(settings)?;
+            Ok(motion_blur::render_with(&tracer, scene, settings, progress))
         },
     )
 }

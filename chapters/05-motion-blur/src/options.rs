@@ -63,6 +63,11 @@ impl MotionBlurFlags {
 }
 
 impl Strategy for MotionBlurFlags {
+    /// The time choices and chapter 4's lens choices ([`MotionBlurFlags::settings`]).
+    fn adjust_settings(&self, settings: &RenderSettings) -> Result<RenderSettings, String> {
+        self.settings(settings)
+    }
+
     /// The earlier chapters' strategy and the time scheme, as the summary
     /// names them.
     fn strategy(&self, settings: &RenderSettings) -> Option<String> {

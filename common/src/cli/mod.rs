@@ -21,7 +21,7 @@ mod variance;
 pub use summary::{Strategy, Summary};
 
 use crate::image_io::write_linear_image;
-use crate::render::{Progress, Render, RenderSettings};
+use crate::render::{Progress, Render, RenderSettings, SamplingDefaults};
 use crate::sampling::SamplerKind;
 use crate::scene::Scene;
 use clap::{CommandFactory, FromArgMatches, Parser};
@@ -79,9 +79,14 @@ pub struct RenderArgs {
     pub variance: Option<PathBuf>,
     /// Adaptive sampling: a pilot pass of spp/4 samples per pixel, then the
     /// rest of the budget shared out where the pilot's neighbours were
-    /// noisy (the book's "Adaptive sampling" appendix); same mean spp.
-    #[arg(long)]
+    /// noisy (the book's "Adaptive sampling" appendix); same mean spp. The
+    /// default from chapter 2 on, wherever the settings allow it.
+    #[arg(long, conflicts_with = "uniform_spp")]
     pub adaptive_spp: bool,
+    /// Every pixel takes spp samples: turns off the adaptive sampling that
+    /// chapters 2 to 5 do by default.
+    #[arg(long)]
+    pub uniform_spp: bool,
 }
 
 impl RenderArgs {
@@ -95,13 +100,24 @@ impl RenderArgs {
             sampler: self.sampler.unwrap_or(base.sampler),
             max_depth: self.max_depth.unwrap_or(base.max_depth),
             seed: self.seed.unwrap_or(base.seed),
-            adaptive_spp: self.adaptive_spp || base.adaptive_spp,
+            adaptive_spp: self.requested_adaptive_spp().unwrap_or(base.adaptive_spp),
             ..base
         };
         settings
             .check()
             .map_err(|message| format!("invalid render settings: {message}"))?;
         Ok(settings)
+    }
+
+    /// What the command line says about adaptive sampling: `Some(true)`
+    /// for `--adaptive-spp`, `Some(false)` for `--uniform-spp`, `None` to
+    /// leave it to the chapter's defaults.
+    pub fn requested_adaptive_spp(&self) -> Option<bool> {
+        match (self.adaptive_spp, self.uniform_spp) {
+            (true, _) => Some(true),
+            (_, true) => Some(false),
+            (false, false) => None,
+        }
     }
 }
 
@@ -116,6 +132,9 @@ pub struct Chapter {
     pub number: u32,
     /// Its binary's name, as printed in messages and the summary.
     pub binary: &'static str,
+    /// Its sampler and sample counts when the scene and the command line
+    /// leave them open.
+    pub defaults: SamplingDefaults,
 }
 
 /// The flags of a chapter that adds none.
@@ -170,12 +189,9 @@ where
         .get_matches();
     let args = ChapterArgs::<F>::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
     let flags = &args.chapter;
-    let result = run(
-        chapter,
-        &args.render,
-        |settings| flags.strategy(settings),
-        |scene, settings, progress| render(scene, settings, progress, flags),
-    );
+    let result = run(chapter, &args.render, flags, |scene, settings, progress| {
+        render(scene, settings, progress, flags)
+    });
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
@@ -202,13 +218,15 @@ pub fn check_chapter(chapter: Chapter, scene: &Scene) -> Result<(), String> {
     }
 }
 
-/// Loads, renders and writes as `args` say, printing the summary line,
-/// which names the chapter's `strategy` if it has one; `render` may refuse
-/// with a message.
+/// Loads, renders and writes as `args` say, printing the summary line.
+/// The chapter's own `flags` adjust the settings and name the strategy;
+/// whatever the scene, the command line and the flags leave open comes
+/// from the chapter's sampling defaults. `render` may refuse with a
+/// message.
 pub fn run<R>(
     chapter: Chapter,
     args: &RenderArgs,
-    strategy: impl Fn(&RenderSettings) -> Option<String>,
+    flags: &impl Strategy,
     render: R,
 ) -> Result<(), String>
 where
@@ -216,12 +234,20 @@ where
 {
     // Check everything that can be checked before spending time rendering.
     outputs::check_outputs(&args.output, args.variance.as_deref(), &[&args.scene])?;
-    let scene = Scene::load(&args.scene).map_err(|e| e.to_string())?;
+    let scene = Scene::load_with_sampler(&args.scene, chapter.defaults.sampler)
+        .map_err(|e| e.to_string())?;
     check_chapter(chapter, &scene)
         .map_err(|message| format!("{}: {message}", args.scene.display()))?;
     let textures: Vec<&std::path::Path> = scene.texture_files.iter().map(|p| p.as_path()).collect();
     outputs::check_outputs(&args.output, args.variance.as_deref(), &textures)?;
-    let settings = args.settings(&scene)?;
+    let settings = flags.adjust_settings(&args.settings(&scene)?)?;
+    let settings = chapter.defaults.apply(
+        settings,
+        args.requested_adaptive_spp().or(scene.adaptive_spp),
+    );
+    settings
+        .check()
+        .map_err(|message| format!("invalid render settings: {message}"))?;
     if args.variance.is_some() {
         variance::check_batches(&settings)?;
     }
@@ -259,7 +285,7 @@ where
         write_linear_image(path, film.width, film.height, &film.variance)?;
     }
     if !args.quiet {
-        let strategy = strategy(&settings);
+        let strategy = flags.strategy(&settings);
         let line = Summary {
             chapter: chapter.binary,
             settings: &settings,
@@ -318,6 +344,62 @@ fov = 40.0
             .replace("spp = 8", "spp = 9");
         let scene = Scene::parse(&plain, Path::new("scene.toml")).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(scene.settings.sampler, SamplerKind::Stratified);
+    }
+
+    /// The settings `run` would render with, for a chapter with `defaults`
+    /// and no flags of its own.
+    fn resolved(
+        text: &str,
+        defaults: SamplingDefaults,
+        flags: &[&str],
+    ) -> Result<RenderSettings, String> {
+        let scene = Scene::parse_with_sampler(text, Path::new("scene.toml"), defaults.sampler)
+            .map_err(|e| e.to_string())?;
+        let args = args(flags);
+        let settings = NoFlags {}.adjust_settings(&args.settings(&scene)?)?;
+        let settings = defaults.apply(
+            settings,
+            args.requested_adaptive_spp().or(scene.adaptive_spp),
+        );
+        settings.check()?;
+        Ok(settings)
+    }
+
+    #[test]
+    fn from_chapter_2_on_a_scene_that_says_nothing_gets_sobol_and_adaptive_spp() {
+        let plain = SCENE.replace("sampler = \"sobol\"\n", "");
+        let later = SamplingDefaults::SOBOL_ADAPTIVE;
+        let settings = resolved(&plain, later, &[]).unwrap();
+        assert_eq!(settings.sampler, SamplerKind::Sobol);
+        assert!(settings.adaptive_spp);
+        // Chapter 1 keeps what it teaches, and refuses 8 spp for its
+        // stratified sampler at the line of `spp`.
+        let message = resolved(&plain, SamplingDefaults::STRATIFIED_UNIFORM, &[]).unwrap_err();
+        assert!(
+            message.contains("scene.toml:3:") && message.contains("perfect square"),
+            "{message}"
+        );
+
+        // Each default gives way: to the command line, and to the scene.
+        let uniform = resolved(&plain, later, &["--uniform-spp"]).unwrap();
+        assert!(!uniform.adaptive_spp);
+        let named = plain.replace(
+            "spp = 8",
+            "spp = 9\nsampler = \"stratified\"\nadaptive_spp = false",
+        );
+        let settings = resolved(&named, later, &[]).unwrap();
+        assert_eq!(settings.sampler, SamplerKind::Stratified);
+        assert!(!settings.adaptive_spp);
+        assert!(
+            resolved(&named, later, &["--adaptive-spp"])
+                .unwrap()
+                .adaptive_spp
+        );
+        // Asking for both is a usage error.
+        assert!(
+            RenderArgs::try_parse_from(["chapter", "s.toml", "--adaptive-spp", "--uniform-spp"])
+                .is_err()
+        );
     }
 
     #[test]

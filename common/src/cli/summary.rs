@@ -8,14 +8,22 @@ use crate::render::{Render, RenderSettings};
 use std::path::Path;
 use std::time::Duration;
 
-/// A chapter's flags, describing the strategy they select, so that the
-/// summary names what actually ran without the shared code knowing any
-/// chapter's tracer.
+/// A chapter's flags, as the shared code sees them: the strategy they
+/// select, so that the summary names what actually ran without the shared
+/// code knowing any chapter's tracer, and the render settings they change.
 pub trait Strategy {
     /// The strategy in a few words, in the flags' terms (chapter 2:
     /// "light: solid_angle"), or `None` for a chapter that offers no
     /// choice.
     fn strategy(&self, settings: &RenderSettings) -> Option<String>;
+
+    /// `settings` with the flags' own render settings applied (chapter 4's
+    /// `--lens-samples`, say), checked; unchanged for flags that set none.
+    /// Applied before the chapter's sampling defaults, which give way to
+    /// what the flags set.
+    fn adjust_settings(&self, settings: &RenderSettings) -> Result<RenderSettings, String> {
+        Ok(*settings)
+    }
 }
 
 /// What the summary line reports.

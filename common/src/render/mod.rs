@@ -10,10 +10,12 @@
 
 mod adaptive;
 mod counters;
+mod defaults;
 mod settings;
 
 pub use adaptive::pilot_spp;
 pub use counters::RayCounts;
+pub use defaults::SamplingDefaults;
 pub use settings::{
     GlossSettings, MAX_DEPTH, MAX_DIMENSION, MAX_GLOSS_RAYS, MAX_LENS_SAMPLES, MAX_PIXELS,
     MAX_SHADOW_RAYS, MAX_SPP, MotionSettings, RenderSettings, SoftShadowSettings, TimeScheme,

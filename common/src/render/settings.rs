@@ -290,27 +290,33 @@ impl RenderSettings {
         }
         self.soft_shadows.check()?;
         self.gloss.check()?;
-        if self.adaptive_spp {
-            // Both cycle a fixed set of values by sample index, for the
-            // render's spp; a pixel's adaptive count is another number.
-            if self.lens_samples.is_some() {
-                return Err(
-                    "--adaptive-spp gives each pixel its own number of samples, so it \
-                            cannot be combined with lens_samples (--lens-samples)"
-                        .to_string(),
-                );
-            }
-            // One instant per sample (time_samples = spp) is the default.
-            if self.motion.time_samples.is_some_and(|n| n != self.spp) {
-                return Err(
-                    "--adaptive-spp gives each pixel its own number of samples, so it \
-                            cannot be combined with time_samples (--time-samples)"
-                        .to_string(),
-                );
-            }
+        if self.adaptive_spp
+            && let Some(setting) = self.uniform_spp_needed_by()
+        {
+            return Err(format!(
+                "adaptive_spp (--adaptive-spp) gives each pixel its own number of samples, \
+                 so it cannot be combined with {setting}"
+            ));
         }
         check_lens_samples(self.lens_samples, self.spp)
     }
+
+    // ANCHOR: uniform_spp_needed_by
+    /// The setting, if any, that needs every pixel to take the render's own
+    /// spp, and so rules out adaptive sampling: both cycle a fixed set of
+    /// values by sample index, laid out for the render's spp, and a pixel's
+    /// adaptive count is another number.
+    pub fn uniform_spp_needed_by(&self) -> Option<&'static str> {
+        if self.lens_samples.is_some() {
+            return Some("lens_samples (--lens-samples)");
+        }
+        // One instant per sample (time_samples = spp) is the default.
+        if self.motion.time_samples.is_some_and(|n| n != self.spp) {
+            return Some("time_samples (--time-samples)");
+        }
+        None
+    }
+    // ANCHOR_END: uniform_spp_needed_by
 
     /// The first sampler kind in use that tiles the pixel with `k × k`
     /// strata, if any: then every pixel's count must be a perfect square.

@@ -17,7 +17,7 @@ use crate::light::{PointLight, RectangleLight};
 use crate::material::{FresnelModel, Material, MaterialId, TextureId};
 use crate::math::Vec3A;
 use crate::render::{GlossSettings, MotionSettings, RenderSettings, SoftShadowSettings};
-use crate::sampling::SamplerOverrides;
+use crate::sampling::{SamplerKind, SamplerOverrides};
 use crate::shapes::{Plane, Rectangle, Sphere, Triangle};
 use crate::texture::{Checker, ImageTexture, Texture, TextureCache};
 use std::collections::HashMap;
@@ -211,8 +211,14 @@ fn lens(description: &CameraDescription, look_at_distance: f32) -> Check<Option<
     }
 }
 
-fn render_settings(description: &RenderDescription) -> Check<RenderSettings> {
-    let defaults = RenderSettings::default();
+fn render_settings(
+    description: &RenderDescription,
+    default_sampler: SamplerKind,
+) -> Check<RenderSettings> {
+    let defaults = RenderSettings {
+        sampler: default_sampler,
+        ..RenderSettings::default()
+    };
     let settings = RenderSettings {
         width: description.width.unwrap_or(defaults.width),
         height: description.height.unwrap_or(defaults.height),
@@ -233,7 +239,7 @@ fn render_settings(description: &RenderDescription) -> Check<RenderSettings> {
             time_samples: description.time_samples,
             time_scheme: description.time_scheme,
         },
-        adaptive_spp: defaults.adaptive_spp,
+        adaptive_spp: description.adaptive_spp.unwrap_or(defaults.adaptive_spp),
         sampler_overrides: SamplerOverrides {
             lens: description.lens_sampler,
             ..defaults.sampler_overrides
@@ -401,7 +407,12 @@ fn rectangle_light(description: &RectangleLightDescription) -> Check<RectangleLi
 // ANCHOR_END: build_rectangle_light
 
 /// Builds the scene from a parsed file; `path` and `source` locate errors.
-pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneError> {
+pub fn build(
+    file: SceneFile,
+    path: &Path,
+    source: &str,
+    default_sampler: SamplerKind,
+) -> Result<Scene, SceneError> {
     let builder = Builder { path, source };
     let scene_dir = path.parent().unwrap_or(Path::new("."));
 
@@ -411,8 +422,13 @@ pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneE
         None => Vec3A::ZERO,
     };
     let settings = match &file.render {
-        Some(render) => builder.table("[render]", render, render_settings)?,
-        None => RenderSettings::default(),
+        Some(render) => builder.table("[render]", render, |render| {
+            render_settings(render, default_sampler)
+        })?,
+        None => RenderSettings {
+            sampler: default_sampler,
+            ..RenderSettings::default()
+        },
     };
     let camera = builder.table("[camera]", &file.camera, camera)?;
 
@@ -537,6 +553,7 @@ pub fn build(file: SceneFile, path: &Path, source: &str) -> Result<Scene, SceneE
 
     let mut scene = Scene {
         settings,
+        adaptive_spp: file.render.as_ref().and_then(|r| r.get_ref().adaptive_spp),
         camera,
         background,
         materials,

@@ -68,6 +68,10 @@ pub struct RenderDescription {
     pub max_depth: Option<u32>,
     /// Seed of the per-pixel random number generators.
     pub seed: Option<u64>,
+    /// Adaptive sampling (`true`) or every pixel at `spp` (`false`); absent
+    /// for the binary's default: uniform in chapter 1, adaptive from
+    /// chapter 2 on.
+    pub adaptive_spp: Option<bool>,
     /// Chapter 2: `area`, `solid_angle` or `adaptive` (default).
     pub light_sampling: Option<crate::light::LightSampling>,
     /// Chapter 2: shadow rays per visible point and light, a perfect square.

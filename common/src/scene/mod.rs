@@ -32,6 +32,7 @@ use crate::material::{Material, MaterialId};
 use crate::math::{Vec2, Vec3A};
 use crate::ray::Ray;
 use crate::render::RenderSettings;
+use crate::sampling::SamplerKind;
 use crate::shapes::{
     Plane, RayHit, Rectangle, Shape, ShearedRay, Sphere, SurfaceGeometry, Triangle,
 };
@@ -90,6 +91,9 @@ pub struct SurfaceHit {
 pub struct Scene {
     /// Defaults from the file's `[render]` table.
     pub settings: RenderSettings,
+    /// The `[render]` table's `adaptive_spp`, if it names one: a chapter
+    /// binary's default ([`crate::render::SamplingDefaults`]) gives way to it.
+    pub adaptive_spp: Option<bool>,
     /// The camera's placement.
     pub camera: CameraPose,
     /// Radiance of rays that escape.
@@ -160,19 +164,41 @@ fn any_hit<S: Shape>(primitives: &[Primitive<S>], ray: &Ray, t_max: f32) -> bool
 }
 
 impl Scene {
-    /// Reads, checks and builds the scene in the TOML file at `path`.
+    /// Reads, checks and builds the scene in the TOML file at `path`; a
+    /// scene that names no sampler gets the stratified one (the scene
+    /// format's default).
     pub fn load(path: &Path) -> Result<Self, SceneError> {
+        Self::load_with_sampler(path, RenderSettings::default().sampler)
+    }
+
+    /// [`Scene::load`], where a scene that names no sampler gets
+    /// `default_sampler`: a chapter binary's own default
+    /// ([`crate::render::SamplingDefaults`]), so that its checks (a perfect
+    /// square spp for a stratified sampler) point into the file.
+    pub fn load_with_sampler(
+        path: &Path,
+        default_sampler: SamplerKind,
+    ) -> Result<Self, SceneError> {
         let file = std::fs::File::open(path).map_err(|e| {
             SceneError::whole_file(path, format!("cannot read the scene file: {e}"))
         })?;
         let source = read_bounded(file, MAX_SCENE_FILE_BYTES)
             .map_err(|message| SceneError::whole_file(path, message))?;
-        Self::parse(&source, path)
+        Self::parse_with_sampler(&source, path, default_sampler)
     }
 
     /// Parses and builds a scene from TOML text; `path` names it in errors
     /// and anchors relative texture paths.
     pub fn parse(source: &str, path: &Path) -> Result<Self, SceneError> {
+        Self::parse_with_sampler(source, path, RenderSettings::default().sampler)
+    }
+
+    /// [`Scene::parse`] with the sampler of a scene that names none.
+    pub fn parse_with_sampler(
+        source: &str,
+        path: &Path,
+        default_sampler: SamplerKind,
+    ) -> Result<Self, SceneError> {
         // A byte-order mark is not TOML; dropped, it no longer shifts the
         // columns of line 1 by one.
         let source = source.strip_prefix('\u{feff}').unwrap_or(source);
@@ -188,7 +214,7 @@ impl Scene {
             let message = messages::rewrite(e.message().trim_end(), source, e.span());
             SceneError::at(path, source, e.span(), message)
         })?;
-        build::build(file, path, source)
+        build::build(file, path, source, default_sampler)
     }
 
     /// The camera for an image of `width × height` pixels.

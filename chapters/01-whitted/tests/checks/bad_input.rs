@@ -636,6 +636,28 @@ const ROWS: &[Row] = &[
         ..DEFAULT
     },
     Row {
+        name: "adaptive_spp_not_a_boolean",
+        scene: Some(concat!("[render]\nadaptive_spp = 3\n", camera!())),
+        stderr: &[
+            "SCENE:2:16: ",
+            "invalid type: integer `3`, expected a boolean",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "adaptive_spp_with_lens_samples",
+        scene: Some(concat!(
+            "[render]\nlens_samples = 4\nadaptive_spp = true\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:3:1: ",
+            "adaptive_spp (--adaptive-spp) gives each pixel its own number of samples",
+            "lens_samples (--lens-samples)",
+        ],
+        ..DEFAULT
+    },
+    Row {
         name: "lens_sampler_unknown",
         scene: Some(concat!("[render]\nlens_sampler = \"halton\"\n", camera!())),
         stderr: &["SCENE:2:16: ", "unknown variant `halton`"],

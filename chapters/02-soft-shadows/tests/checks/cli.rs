@@ -39,3 +39,29 @@ fn bad_flags_fail_with_a_clear_message() {
     assert_eq!(code, Some(2));
     assert!(stderr.contains("solid_angle"), "{stderr}");
 }
+
+/// From chapter 2 on the binary defaults to Sobol points and adaptive spp
+/// (`common::render::SamplingDefaults`); each gives way to a flag, and the
+/// summary line says what ran.
+#[test]
+fn the_default_is_sobol_with_adaptive_spp_and_each_part_gives_way() {
+    for (flags, sampling) in [
+        (&[][..], "(sobol sampler, adaptive spp;"),
+        (&["--uniform-spp"], "(sobol sampler;"),
+        (
+            &["--sampler", "stratified"],
+            "(stratified sampler, adaptive spp;",
+        ),
+        (
+            &["--sampler", "stratified", "--uniform-spp"],
+            "(stratified sampler;",
+        ),
+    ] {
+        let (code, stderr) = run(flags);
+        assert_eq!(code, Some(0), "{flags:?}: {stderr}");
+        assert!(stderr.contains(sampling), "{flags:?}: {stderr}");
+    }
+    let (code, stderr) = run(&["--adaptive-spp", "--uniform-spp"]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("cannot be used with"), "{stderr}");
+}

@@ -52,6 +52,7 @@ fn chapter_2_refuses_a_rough_scene_and_names_chapter_3() {
     let chapter_2 = Chapter {
         number: 2,
         binary: "soft-shadows",
+        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
     };
     let message = check_chapter(chapter_2, &scene).unwrap_err();
     assert!(
@@ -63,6 +64,7 @@ fn chapter_2_refuses_a_rough_scene_and_names_chapter_3() {
     let chapter_3 = Chapter {
         number: 3,
         binary: "rough-reflection",
+        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
     };
     assert_eq!(check_chapter(chapter_3, &scene), Ok(()));
 }

@@ -76,6 +76,7 @@ fn chapter_3_refuses_a_lens_scene_and_names_chapter_4() {
         let chapter_3 = Chapter {
             number: 3,
             binary: "rough-reflection",
+            defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
         };
         let message = check_chapter(chapter_3, &scene).unwrap_err();
         assert!(
@@ -87,7 +88,25 @@ fn chapter_3_refuses_a_lens_scene_and_names_chapter_4() {
         let chapter_4 = Chapter {
             number: 4,
             binary: "depth-of-field",
+            defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
         };
         assert_eq!(check_chapter(chapter_4, &scene), Ok(()));
     }
+}
+
+/// The default adaptive spp gives way to a fixed lens pattern, which needs
+/// every pixel at spp, and to a scene that asks for uniform spp; the
+/// summary line shows it.
+#[test]
+fn the_default_adaptive_spp_gives_way_to_a_fixed_lens_pattern() {
+    let (code, stderr) = run("depth-of-field.toml", &[]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(stderr.contains("(sobol sampler, adaptive spp;"), "{stderr}");
+    let (code, stderr) = run("depth-of-field.toml", &["--lens-samples", "1"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(stderr.contains("(sobol sampler;"), "{stderr}");
+    // The 2005 project's scene names its sampling.
+    let (code, stderr) = run("dof-seed-128.toml", &[]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(stderr.contains("(stratified sampler;"), "{stderr}");
 }

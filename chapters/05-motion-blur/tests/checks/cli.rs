@@ -50,6 +50,7 @@ fn chapter_4_refuses_a_moving_scene_and_names_chapter_5() {
     let chapter_4 = Chapter {
         number: 4,
         binary: "depth-of-field",
+        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
     };
     let message = check_chapter(chapter_4, &scene).unwrap_err();
     assert!(
@@ -61,6 +62,7 @@ fn chapter_4_refuses_a_moving_scene_and_names_chapter_5() {
     let chapter_5 = Chapter {
         number: 5,
         binary: "motion-blur",
+        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
     };
     assert_eq!(check_chapter(chapter_5, &scene), Ok(()));
 }
