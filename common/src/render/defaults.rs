@@ -7,8 +7,9 @@
 //! binaries default to what the measurements found fastest at equal error:
 //! Owen-scrambled Sobol points (the "Sampling" appendix) with the samples
 //! shared out where the image is noisy (the "Adaptive sampling" appendix).
-//! Chapters 2 and 4's measured pages show it, in their peer tables, as the
-//! configuration that reaches Mitsuba 3's error in the least time.
+//! In the peer tables of chapters 2 and 4's measured pages it reaches
+//! Mitsuba 3's error in the least time of every configuration, or within a
+//! few percent of it, and the reports of chapters 3 to 5 have it as a row.
 //!
 //! Each default gives way to an explicit choice: a scene's or the command
 //! line's `sampler`, `--uniform-spp`, or a setting that needs every pixel to

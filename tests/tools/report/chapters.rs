@@ -1,7 +1,7 @@
 //! What each chapter's report measures: its scene and its strategies.
 
 use super::measure::{Measurement, Strategy, quiet};
-use common::render::{Progress, Render, RenderSettings};
+use common::render::{Progress, Render, RenderSettings, SamplingDefaults};
 use common::sampling::SamplerKind;
 use common::scene::Scene;
 
@@ -199,6 +199,29 @@ fn soft_shadows_report(name: &'static str, title: &'static str, scene: &'static 
     }
 }
 
+/// What the binaries of chapters 2 to 5 render with on a scene that names
+/// no sampling (`SamplingDefaults::SOBOL_ADAPTIVE`): Sobol points and
+/// adaptive spp, with the chapter's default tracer `render`. A row of its
+/// own in the reports of chapters 3 to 5, so that each shows where the
+/// default stands among the chapter's strategies.
+fn binary_default(render: fn(&Scene, &RenderSettings, Progress) -> Render) -> ChapterStrategy {
+    let with = |settings: &RenderSettings| {
+        let defaults = SamplingDefaults::SOBOL_ADAPTIVE;
+        let settings = RenderSettings {
+            sampler: defaults.sampler,
+            ..*settings
+        };
+        defaults.apply(settings, None)
+    };
+    ChapterStrategy {
+        strategy: Strategy::new(
+            "sobol, adaptive spp (the binary's default)",
+            move |scene, settings| render(scene, &with(settings), Progress::Quiet),
+        ),
+        accepts: Box::new(move |settings| with(settings).check()),
+    }
+}
+
 /// The chapter-3 strategies: each estimator in Cook's form, and the
 /// splitting form with 16 rays per rough hit (at 1 and 4 spp only: its
 /// cost grows as 16 to the number of rough hits along a path).
@@ -243,6 +266,7 @@ fn chapter_3_gloss() -> Vec<ChapterStrategy> {
                 Ok(())
             }),
         })
+        .chain(std::iter::once(binary_default(rough_reflection::render)))
         .collect()
 }
 
@@ -306,6 +330,7 @@ fn chapter_4_lens() -> Vec<ChapterStrategy> {
                 .check()
             }),
         })
+        .chain(std::iter::once(binary_default(depth_of_field::render)))
         .collect()
 }
 
@@ -368,6 +393,7 @@ fn chapter_5_time() -> Vec<ChapterStrategy> {
                 }),
             }
         })
+        .chain(std::iter::once(binary_default(motion_blur::render)))
         .collect()
 }
 
