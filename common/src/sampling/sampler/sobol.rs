@@ -33,9 +33,16 @@ use sobol_burley::parts::{hash, owen_scramble_rev, u32_to_f32_norm};
 /// `sample_4d(index, 0, key)` in its first two coordinates.
 pub(super) fn sample_2d(scrambles: &SobolScrambles, index_reversed: u32) -> Vec2 {
     let [first, second] = first_two_sobol_dimensions(shuffled_index(scrambles, index_reversed));
+    let first = owen_scramble_rev(first, scrambles.coordinates[0]);
+    let second = owen_scramble_rev(second, scrambles.coordinates[1]);
+    // Both coordinates mirrored back by one 64-bit reversal rather than two
+    // of 32 bits (x86-64 has no instruction for either, and a 64-bit one
+    // costs about what a 32-bit one does): `first`'s bits land, mirrored,
+    // in the high word, `second`'s in the low one.
+    let both = ((u64::from(second) << 32) | u64::from(first)).reverse_bits();
     Vec2::new(
-        scrambled(first, scrambles.coordinates[0]),
-        scrambled(second, scrambles.coordinates[1]),
+        u32_to_f32_norm((both >> 32) as u32),
+        u32_to_f32_norm(both as u32),
     )
 }
 
