@@ -4,7 +4,7 @@
 //! numbers from its position (common::sampling::PixelSampler).
 
 use common::image_io::{ImageFormat, encode_linear_image};
-use common::render::{Progress, Render, RenderSettings};
+use common::render::{Progress, Render, RenderSettings, SamplingDefaults};
 use common::sampling::{SamplerKind, ShadowJitter, ShadowPattern};
 use common::scene::Scene;
 use depth_of_field::{DepthOfField, LensSamples};
@@ -174,6 +174,47 @@ fn one_and_two_threads_agree(name: &str, file: &str) {
                 "{name} with {label}, {sampler}: 1 and 2 threads differ"
             );
         }
+    }
+}
+
+/// The binaries' default from chapter 2 on, Sobol points with adaptive spp,
+/// on the scene in `file` (chapter 5's tracer renders every chapter's scene
+/// as that chapter does): its pilot and second pass give the same bytes
+/// and rays on one thread and on two, at a power of two and at a square.
+fn the_default_adaptive_render_agrees_on_one_and_two_threads(file: &str) {
+    let scene = scene(file);
+    let defaults = SamplingDefaults::SOBOL_ADAPTIVE;
+    for spp in [8, 9] {
+        let settings = RenderSettings {
+            width: 48,
+            height: 36,
+            spp,
+            sampler: defaults.sampler,
+            seed: 1234,
+            max_depth: scene.settings.max_depth.min(4),
+            ..scene.settings
+        };
+        let settings = defaults.apply(settings, None);
+        assert!(settings.adaptive_spp, "{file}");
+        let render = || motion_blur::render(&scene, &settings, Progress::Quiet);
+        let (one, two) = (on_threads(1, render), on_threads(2, render));
+        assert!(
+            exr_bytes(&one) == exr_bytes(&two) && one.rays == two.rays,
+            "{file}, Sobol adaptive at {spp} spp: 1 and 2 threads differ"
+        );
+    }
+}
+
+#[test]
+fn the_default_adaptive_render_gives_identical_bytes_on_one_and_two_threads() {
+    for file in [
+        "whitted.toml",
+        "soft-shadows.toml",
+        "rough-reflection.toml",
+        "depth-of-field.toml",
+        "motion-soft-shadows.toml",
+    ] {
+        the_default_adaptive_render_agrees_on_one_and_two_threads(file);
     }
 }
 
