@@ -218,6 +218,27 @@ pub fn check_chapter(chapter: Chapter, scene: &Scene) -> Result<(), String> {
     }
 }
 
+/// The settings a render runs with, checked. In order of precedence: the
+/// command line (`args`, and the chapter's own `flags`), then the scene's
+/// `[render]` table, and last the chapter's sampling `defaults` for
+/// whatever those leave open.
+pub fn final_settings(
+    args: &RenderArgs,
+    scene: &Scene,
+    flags: &impl Strategy,
+    defaults: SamplingDefaults,
+) -> Result<RenderSettings, String> {
+    let settings = flags.adjust_settings(&args.settings(scene)?)?;
+    let settings = defaults.apply(
+        settings,
+        args.requested_adaptive_spp().or(scene.adaptive_spp),
+    );
+    settings
+        .check()
+        .map_err(|message| format!("invalid render settings: {message}"))?;
+    Ok(settings)
+}
+
 /// Loads, renders and writes as `args` say, printing the summary line.
 /// The chapter's own `flags` adjust the settings and name the strategy;
 /// whatever the scene, the command line and the flags leave open comes
@@ -240,14 +261,7 @@ where
         .map_err(|message| format!("{}: {message}", args.scene.display()))?;
     let textures: Vec<&std::path::Path> = scene.texture_files.iter().map(|p| p.as_path()).collect();
     outputs::check_outputs(&args.output, args.variance.as_deref(), &textures)?;
-    let settings = flags.adjust_settings(&args.settings(&scene)?)?;
-    let settings = chapter.defaults.apply(
-        settings,
-        args.requested_adaptive_spp().or(scene.adaptive_spp),
-    );
-    settings
-        .check()
-        .map_err(|message| format!("invalid render settings: {message}"))?;
+    let settings = final_settings(args, &scene, flags, chapter.defaults)?;
     if args.variance.is_some() {
         variance::check_batches(&settings)?;
     }
@@ -355,14 +369,7 @@ fov = 40.0
     ) -> Result<RenderSettings, String> {
         let scene = Scene::parse_with_sampler(text, Path::new("scene.toml"), defaults.sampler)
             .map_err(|e| e.to_string())?;
-        let args = args(flags);
-        let settings = NoFlags {}.adjust_settings(&args.settings(&scene)?)?;
-        let settings = defaults.apply(
-            settings,
-            args.requested_adaptive_spp().or(scene.adaptive_spp),
-        );
-        settings.check()?;
-        Ok(settings)
+        final_settings(&args(flags), &scene, &NoFlags {}, defaults)
     }
 
     #[test]
