@@ -37,6 +37,14 @@ use common::render::{Progress, RayCounts, Render, RenderSettings};
 use common::sampling::{PixelSampler, SamplerKind};
 use common::scene::Scene;
 
+/// This chapter's binary, as the shared command line names it: its number,
+/// its name, and its sampling defaults (`common::render::SamplingDefaults`).
+pub const CHAPTER: common::cli::Chapter = common::cli::Chapter {
+    number: 1,
+    binary: "whitted",
+    defaults: common::render::SamplingDefaults::STRATIFIED_UNIFORM,
+};
+
 /// Renders `scene` with [`Whitted`].
 pub fn render(scene: &Scene, settings: &RenderSettings, progress: Progress) -> Render {
     render_with(&Whitted, scene, settings, progress)

@@ -5,10 +5,6 @@
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let chapter = common::cli::Chapter {
-        number: 1,
-        binary: "whitted",
-        defaults: common::render::SamplingDefaults::STRATIFIED_UNIFORM,
-    };
+    let chapter = whitted::CHAPTER;
     common::cli::main(chapter, whitted::render)
 }

@@ -176,6 +176,14 @@ fn light_sample_radiance(
 }
 // ANCHOR_END: light_sample_radiance
 
+/// This chapter's binary, as the shared command line names it: its number,
+/// its name, and its sampling defaults (`common::render::SamplingDefaults`).
+pub const CHAPTER: common::cli::Chapter = common::cli::Chapter {
+    number: 2,
+    binary: "soft-shadows",
+    defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
+};
+
 /// Renders `scene` with the default [`SoftShadows`].
 pub fn render(scene: &Scene, settings: &RenderSettings, progress: Progress) -> Render {
     whitted::render_with(&SoftShadows::default(), scene, settings, progress)

@@ -3,16 +3,12 @@
 //! `cargo run --release -p soft-shadows -- scenes/soft-shadows.toml -o soft.png
 //! [--light-sampling area|solid_angle|adaptive] [--shadow-rays 16 [--shadow-jitter random_jitter|constant_jitter]]`
 
-use common::cli::{Chapter, main_with_flags};
+use common::cli::main_with_flags;
 use soft_shadows::SoftShadowFlags;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let chapter = Chapter {
-        number: 2,
-        binary: "soft-shadows",
-        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
-    };
+    let chapter = soft_shadows::CHAPTER;
     main_with_flags(
         chapter,
         |scene, settings, progress, flags: &SoftShadowFlags| {

@@ -240,6 +240,14 @@ fn trace<T: Tracer>(
 }
 // ANCHOR_END: trace
 
+/// This chapter's binary, as the shared command line names it: its number,
+/// its name, and its sampling defaults (`common::render::SamplingDefaults`).
+pub const CHAPTER: common::cli::Chapter = common::cli::Chapter {
+    number: 3,
+    binary: "rough-reflection",
+    defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
+};
+
 /// Renders `scene` with the default [`RoughReflection`]: importance
 /// sampling of the lobe, one ray per camera sample.
 pub fn render(scene: &Scene, settings: &RenderSettings, progress: Progress) -> Render {

@@ -4,16 +4,12 @@
 //! [--gloss-estimator seed|uniform|importance] [--gloss-rays 16]`, plus
 //! chapter 2's flags.
 
-use common::cli::{Chapter, main_with_flags};
+use common::cli::main_with_flags;
 use rough_reflection::RoughReflectionFlags;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let chapter = Chapter {
-        number: 3,
-        binary: "rough-reflection",
-        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
-    };
+    let chapter = rough_reflection::CHAPTER;
     main_with_flags(
         chapter,
         |scene, settings, progress, flags: &RoughReflectionFlags| {

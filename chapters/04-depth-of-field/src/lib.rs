@@ -66,6 +66,14 @@ impl Tracer for DepthOfField {
 }
 // ANCHOR_END: depth_of_field_tracer
 
+/// This chapter's binary, as the shared command line names it: its number,
+/// its name, and its sampling defaults (`common::render::SamplingDefaults`).
+pub const CHAPTER: common::cli::Chapter = common::cli::Chapter {
+    number: 4,
+    binary: "depth-of-field",
+    defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
+};
+
 /// Renders `scene` with the default [`DepthOfField`]: lens points from the
 /// sampler's lens dimension (and, like the earlier chapters' `render`, the
 /// defaults of every earlier chapter, whatever the scene's `[render]` asks).

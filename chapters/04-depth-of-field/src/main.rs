@@ -5,16 +5,12 @@
 //! [--lens-samples 16] [--lens-sampler sobol]`, plus chapter 3's and
 //! chapter 2's flags.
 
-use common::cli::{Chapter, main_with_flags};
+use common::cli::main_with_flags;
 use depth_of_field::DepthOfFieldFlags;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let chapter = Chapter {
-        number: 4,
-        binary: "depth-of-field",
-        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
-    };
+    let chapter = depth_of_field::CHAPTER;
     main_with_flags(
         chapter,
         |scene, settings, progress, flags: &DepthOfFieldFlags| {

@@ -98,6 +98,14 @@ pub fn render_with(
     whitted::render_with(tracer, scene, &tracer.settings(settings), progress)
 }
 
+/// This chapter's binary, as the shared command line names it: its number,
+/// its name, and its sampling defaults (`common::render::SamplingDefaults`).
+pub const CHAPTER: common::cli::Chapter = common::cli::Chapter {
+    number: 5,
+    binary: "motion-blur",
+    defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
+};
+
 /// Renders `scene` with the default [`MotionBlur`] (like the earlier
 /// chapters' `render`, with every chapter's defaults, whatever the scene's
 /// `[render]` asks).

@@ -4,16 +4,12 @@
 //! [--time-scheme decorrelated|shared_pattern] [--time-samples N]`, plus the
 //! earlier chapters' flags.
 
-use common::cli::{Chapter, main_with_flags};
+use common::cli::main_with_flags;
 use motion_blur::MotionBlurFlags;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let chapter = Chapter {
-        number: 5,
-        binary: "motion-blur",
-        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
-    };
+    let chapter = motion_blur::CHAPTER;
     main_with_flags(
         chapter,
         |scene, settings, progress, flags: &MotionBlurFlags| {

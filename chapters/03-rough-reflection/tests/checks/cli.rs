@@ -2,7 +2,7 @@
 //! rendering, it renders chapter 3's scene with every strategy, and
 //! chapter 2 refuses a rough scene, naming chapter 3.
 
-use common::cli::{Chapter, check_chapter};
+use common::cli::check_chapter;
 use common::scene::Scene;
 use std::path::Path;
 
@@ -49,11 +49,7 @@ fn bad_flags_fail_with_a_clear_message() {
 #[test]
 fn chapter_2_refuses_a_rough_scene_and_names_chapter_3() {
     let scene = Scene::load(Path::new(SCENE)).unwrap_or_else(|e| panic!("{e}"));
-    let chapter_2 = Chapter {
-        number: 2,
-        binary: "soft-shadows",
-        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
-    };
+    let chapter_2 = soft_shadows::CHAPTER;
     let message = check_chapter(chapter_2, &scene).unwrap_err();
     assert!(
         message.contains("rough reflection or refraction")
@@ -61,10 +57,6 @@ fn chapter_2_refuses_a_rough_scene_and_names_chapter_3() {
             && message.contains("-p rough-reflection"),
         "{message}"
     );
-    let chapter_3 = Chapter {
-        number: 3,
-        binary: "rough-reflection",
-        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
-    };
+    let chapter_3 = rough_reflection::CHAPTER;
     assert_eq!(check_chapter(chapter_3, &scene), Ok(()));
 }

@@ -2,7 +2,7 @@
 //! rendering, it renders chapter 4's scenes with every lens and estimator,
 //! and chapter 3 refuses a lens scene, naming chapter 4.
 
-use common::cli::{Chapter, check_chapter};
+use common::cli::check_chapter;
 use common::scene::Scene;
 use std::path::Path;
 
@@ -73,11 +73,7 @@ fn chapter_3_refuses_a_lens_scene_and_names_chapter_4() {
         "dof-seed-160.toml",
     ] {
         let scene = Scene::load(&scene_path(name)).unwrap_or_else(|e| panic!("{e}"));
-        let chapter_3 = Chapter {
-            number: 3,
-            binary: "rough-reflection",
-            defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
-        };
+        let chapter_3 = rough_reflection::CHAPTER;
         let message = check_chapter(chapter_3, &scene).unwrap_err();
         assert!(
             message.contains("depth of field")
@@ -85,11 +81,7 @@ fn chapter_3_refuses_a_lens_scene_and_names_chapter_4() {
                 && message.contains("-p depth-of-field"),
             "{message}"
         );
-        let chapter_4 = Chapter {
-            number: 4,
-            binary: "depth-of-field",
-            defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
-        };
+        let chapter_4 = depth_of_field::CHAPTER;
         assert_eq!(check_chapter(chapter_4, &scene), Ok(()));
     }
 }

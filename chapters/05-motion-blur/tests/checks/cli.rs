@@ -2,7 +2,7 @@
 //! it renders chapter 5's scenes with each time scheme, and chapter 4
 //! refuses a moving scene, naming chapter 5.
 
-use common::cli::{Chapter, check_chapter};
+use common::cli::check_chapter;
 use common::scene::Scene;
 use std::path::Path;
 
@@ -47,11 +47,7 @@ fn bad_flags_fail_with_a_clear_message() {
 #[test]
 fn chapter_4_refuses_a_moving_scene_and_names_chapter_5() {
     let scene = Scene::load(&scene("motion-seed.toml")).unwrap_or_else(|e| panic!("{e}"));
-    let chapter_4 = Chapter {
-        number: 4,
-        binary: "depth-of-field",
-        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
-    };
+    let chapter_4 = depth_of_field::CHAPTER;
     let message = check_chapter(chapter_4, &scene).unwrap_err();
     assert!(
         message.contains("motion blur")
@@ -59,10 +55,6 @@ fn chapter_4_refuses_a_moving_scene_and_names_chapter_5() {
             && message.contains("-p motion-blur"),
         "{message}"
     );
-    let chapter_5 = Chapter {
-        number: 5,
-        binary: "motion-blur",
-        defaults: common::render::SamplingDefaults::SOBOL_ADAPTIVE,
-    };
+    let chapter_5 = motion_blur::CHAPTER;
     assert_eq!(check_chapter(chapter_5, &scene), Ok(()));
 }
