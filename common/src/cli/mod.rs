@@ -47,7 +47,7 @@ pub struct RenderArgs {
     /// Samples per pixel (a perfect square for the stratified and fixed_pattern samplers); overrides the scene.
     #[arg(long)]
     pub spp: Option<u32>,
-    /// How samples are placed (default stratified); overrides the scene.
+    /// How samples are placed (default: stratified in chapter 1, sobol from chapter 2 on); overrides the scene.
     #[arg(long, value_enum)]
     pub sampler: Option<SamplerKind>,
     /// Seed of the per-pixel random number generators; overrides the scene.
@@ -77,9 +77,9 @@ pub struct RenderArgs {
     /// variance that is honest for every sampler.
     #[arg(long)]
     pub variance: Option<PathBuf>,
-    /// Adaptive sampling: a pilot pass of spp/4 samples per pixel, then the
-    /// rest of the budget shared out where the pilot's neighbours were
-    /// noisy (the book's "Adaptive sampling" appendix); same mean spp. The
+    /// Adaptive sampling: a pilot pass (a quarter of spp per pixel, at least
+    /// 4 or half of spp), then the rest of the budget shared out where the
+    /// pilot's neighbours were noisy (the book's "Adaptive sampling" appendix); same mean spp. The
     /// default from chapter 2 on, wherever the settings allow it.
     #[arg(long, conflicts_with = "uniform_spp")]
     pub adaptive_spp: bool,
