@@ -12,8 +12,9 @@
 //! few percent of it, and the reports of chapters 3 to 5 have it as a row.
 //!
 //! Each default gives way to an explicit choice: a scene's or the command
-//! line's `sampler`, `--uniform-spp`, or a setting that needs every pixel to
-//! take the render's own spp ([`RenderSettings::uniform_spp_needed_by`]),
+//! line's `sampler`, a scene's `adaptive_spp`, `--adaptive-spp` or
+//! `--uniform-spp`, or a setting that needs every pixel to take the
+//! render's own spp ([`RenderSettings::uniform_spp_needed_by`]),
 //! such as chapter 4's `--lens-samples`. The summary line names what ran.
 
 use super::RenderSettings;
@@ -42,10 +43,10 @@ impl SamplingDefaults {
         adaptive_spp: true,
     };
 
-    /// `settings` with adaptive sampling on if these defaults ask for it,
-    /// the command line neither asked for it nor refused it (`requested`:
-    /// `Some(true)` for `--adaptive-spp`, `Some(false)` for
-    /// `--uniform-spp`), and no setting needs a uniform spp.
+    /// `settings` with adaptive sampling as `requested` (by the command
+    /// line, else the scene: `Some(true)` for `--adaptive-spp`,
+    /// `Some(false)` for `--uniform-spp`), or if nothing was, as these
+    /// defaults say wherever no setting needs a uniform spp.
     pub fn apply(&self, settings: RenderSettings, requested: Option<bool>) -> RenderSettings {
         let adaptive_spp = match requested {
             Some(choice) => choice,
