@@ -211,14 +211,12 @@ fn lens(description: &CameraDescription, look_at_distance: f32) -> Check<Option<
     }
 }
 
+/// The `[render]` table's settings, each field `defaults`' where the table
+/// leaves it out.
 fn render_settings(
     description: &RenderDescription,
-    default_sampler: SamplerKind,
+    defaults: &RenderSettings,
 ) -> Check<RenderSettings> {
-    let defaults = RenderSettings {
-        sampler: default_sampler,
-        ..RenderSettings::default()
-    };
     let settings = RenderSettings {
         width: description.width.unwrap_or(defaults.width),
         height: description.height.unwrap_or(defaults.height),
@@ -421,14 +419,15 @@ pub fn build(
             .map_err(|message| builder.error(spanned.span(), message))?,
         None => Vec3A::ZERO,
     };
+    let defaults = RenderSettings {
+        sampler: default_sampler,
+        ..RenderSettings::default()
+    };
     let settings = match &file.render {
         Some(render) => builder.table("[render]", render, |render| {
-            render_settings(render, default_sampler)
+            render_settings(render, &defaults)
         })?,
-        None => RenderSettings {
-            sampler: default_sampler,
-            ..RenderSettings::default()
-        },
+        None => defaults,
     };
     let camera = builder.table("[camera]", &file.camera, camera)?;
 
