@@ -153,16 +153,24 @@ pub fn check_snapshot(
                 .chunks_exact(3)
                 .map(|p| Vec3A::from_array([p[0], p[1], p[2]].map(crate::image_io::srgb_to_linear)))
                 .collect();
-            let differing = old_pixels.iter().zip(&film.pixels).filter(|(o, n)| {
-                o.to_array().map(linear_to_srgb8) != n.to_array().map(linear_to_srgb8)
-            });
-            let count = differing.count();
+            // Both sides as the stored image holds them, 8-bit sRGB back
+            // to linear: the film's own values above 1 would otherwise
+            // count as differences from the stored image's clipped 1.
+            let new_pixels: Vec<Vec3A> = srgb
+                .chunks_exact(3)
+                .map(|p| Vec3A::from_array([p[0], p[1], p[2]].map(crate::image_io::srgb_to_linear)))
+                .collect();
+            let count = old_pixels
+                .iter()
+                .zip(&new_pixels)
+                .filter(|(o, n)| o != n)
+                .count();
             let largest = old_pixels
                 .iter()
-                .zip(&film.pixels)
+                .zip(&new_pixels)
                 .map(|(o, n)| (*o - *n).abs().max_element())
                 .fold(0.0f32, f32::max);
-            let difference = false_colour_difference(&film.pixels, &old_pixels, largest.max(1e-6));
+            let difference = false_colour_difference(&new_pixels, &old_pixels, largest.max(1e-6));
             crate::image_io::write_linear_image(
                 &folder.join("difference.png"),
                 film.width,
@@ -311,6 +319,40 @@ mod tests {
         let snap = "---\nsource: x.rs\nexpression: y\n---\nline one\nline two\n";
         assert_eq!(stored_body(snap), Some("line one\nline two\n"));
         assert_eq!(stored_body("no header"), None);
+    }
+
+    /// Pixels brighter than 1 are clipped in the stored 8-bit image; they
+    /// must not count as differences when only one pixel changed.
+    #[test]
+    fn a_change_is_measured_on_the_stored_bytes_not_on_values_above_one() {
+        let folder = std::env::temp_dir().join(format!("drt-snapshot-hdr-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&folder);
+        std::fs::create_dir_all(&folder).unwrap();
+        let (snap, png) = (folder.join("s.snap"), folder.join("s.png"));
+        let old = film(vec![Vec3A::splat(3.0); 16], 4);
+        let mut new = film(vec![Vec3A::splat(2.5); 16], 4);
+        new.pixels[5] = Vec3A::splat(0.5);
+        std::fs::write(
+            &snap,
+            format!("---\nsource: t\n---\n{}", snapshot_text(&old)),
+        )
+        .unwrap();
+        save_png(&png, &old, &srgb_bytes(&old)).unwrap();
+        let summary = check_snapshot(
+            &snapshot_text(&new),
+            &new,
+            &snap,
+            &png,
+            &folder.join("failures"),
+        )
+        .unwrap_err();
+        let linear_half = crate::image_io::srgb_to_linear(linear_to_srgb8(0.5));
+        let expected = format!(
+            "1 of 16 pixels differ, by up to {:.4} (linear)",
+            1.0 - linear_half
+        );
+        assert!(summary.contains(&expected), "{summary}");
+        let _ = std::fs::remove_dir_all(&folder);
     }
 
     #[test]
