@@ -24,8 +24,9 @@ pub fn gamma(n: u32) -> f32 {
 /// `error` per axis) on the surface with normal `normal`, towards `direction`.
 ///
 /// The origin is moved along the normal by the projection of the error box
-/// onto it, to the side `direction` points to, and then rounded one ulp
-/// further away so that the rounding of the addition cannot undo the offset.
+/// onto it, to the side `direction` points to, and then stepped at least
+/// one representable `f32` further away on each axis the offset moves, so
+/// that the rounding of the addition cannot undo the offset.
 #[inline]
 pub fn offset_ray_origin(p: Vec3A, error: Vec3A, normal: Vec3A, direction: Vec3A) -> Vec3A {
     let distance = normal.abs().dot(error);
@@ -34,46 +35,35 @@ pub fn offset_ray_origin(p: Vec3A, error: Vec3A, normal: Vec3A, direction: Vec3A
         offset = -offset;
     }
     let moved = p + offset;
-    Vec3A::new(
-        one_ulp_towards(moved.x, offset.x),
-        one_ulp_towards(moved.y, offset.y),
-        one_ulp_towards(moved.z, offset.z),
-    )
+    step_past_rounding(moved, offset)
 }
 // ANCHOR_END: offset_ray_origin
 
-// ANCHOR: one_ulp_towards
-/// `value` stepped to the next `f32` up if `offset` is positive, down if it
-/// is negative, and left alone if it is zero: `f32::next_up`,
-/// `f32::next_down` or nothing, bit for bit.
+// ANCHOR: step_past_rounding
+/// `moved` stepped, on each axis, at least one and at most two
+/// representable `f32`s further the way `offset` points, and left alone
+/// on an axis where `offset` is zero.
 ///
-/// Floats of one sign are ordered like their bit patterns, so for a finite
-/// non-zero value the next `f32` either way is the neighbouring pattern:
-/// one more is one step away from zero, the offset's way when the two have
-/// the same sign, and one less is one step towards zero. Choosing between
-/// them takes no branch on the offset's sign, which is as often positive
-/// as negative and so defeats the branch predictor (`next_up` and
-/// `next_down` would each test it, and then zero, infinity and NaN). The
-/// rare zero, infinite or NaN value still takes those two.
+/// The step is `|moved| ε` (with `ε = 2⁻²³`, `f32::EPSILON`). A float of
+/// magnitude in `[2ᵉ, 2ᵉ⁺¹)` has neighbours `2ᵉ ε` apart, so `|moved| ε`
+/// is at least that spacing and less than twice it; the product is exact,
+/// a multiplication by a power of two. Adding it therefore lands at least
+/// one neighbour away, whichever way it rounds. `f32::next_up` and
+/// `next_down` would step exactly one, but one axis at a time, each with a
+/// branch on a sign that is as often positive as negative; this is four
+/// vector operations for all three axes at once. The `min` keeps an
+/// infinite coordinate's step finite, so that stepping it back towards
+/// zero gives infinity, not `∞ − ∞`. A zero or subnormal `moved` gets no
+/// step or a tiny one, and needs none: a sum whose result is zero or
+/// subnormal is exact.
 #[inline]
-fn one_ulp_towards(value: f32, offset: f32) -> f32 {
-    let bits = value.to_bits();
-    // Finite and non-zero: a magnitude whose bits are 1 to f32::MAX's.
-    let finite_non_zero = (1..=f32::MAX.to_bits()).contains(&value.abs().to_bits());
-    if offset == 0.0 {
-        value
-    } else if finite_non_zero && !offset.is_nan() {
-        let same_sign = (bits ^ offset.to_bits()) >> 31 == 0;
-        f32::from_bits(if same_sign { bits + 1 } else { bits - 1 })
-    } else if offset > 0.0 {
-        value.next_up()
-    } else if offset < 0.0 {
-        value.next_down()
-    } else {
-        value
-    }
+fn step_past_rounding(moved: Vec3A, offset: Vec3A) -> Vec3A {
+    let step = (moved.abs() * f32::EPSILON)
+        .min(Vec3A::splat(f32::MAX))
+        .copysign(offset);
+    Vec3A::select(offset.cmpeq(Vec3A::ZERO), moved, moved + step)
 }
-// ANCHOR_END: one_ulp_towards
+// ANCHOR_END: step_past_rounding
 
 #[cfg(test)]
 mod tests {
@@ -98,21 +88,10 @@ mod tests {
         assert_eq!(up.x, p.x);
     }
 
-    /// The bit trick is `next_up` / `next_down` exactly, on every kind of
-    /// float: zeros, subnormals, the ends of the normal range, powers of
-    /// two (where the spacing changes), infinities, NaN, and a spread of
-    /// ordinary values, with offsets of both signs, zero, infinite and NaN.
-    #[test]
-    fn one_ulp_towards_is_next_up_or_next_down() {
-        let reference = |value: f32, offset: f32| {
-            if offset > 0.0 {
-                value.next_up()
-            } else if offset < 0.0 {
-                value.next_down()
-            } else {
-                value
-            }
-        };
+    /// Every kind of coordinate: zeros, subnormals, the ends of the normal
+    /// range, powers of two (where the spacing changes), infinities, NaN,
+    /// and a spread of ordinary values, each with both signs.
+    fn coordinates() -> Vec<f32> {
         let mut values = vec![
             0.0,
             f32::from_bits(1),
@@ -130,7 +109,28 @@ mod tests {
         ];
         values.extend((0..2000).map(|i| f32::from_bits(i * 2_147_483 + 12_345)));
         values.extend((-40..=40).map(|i| i as f32 * 0.37));
-        let values: Vec<f32> = values.iter().flat_map(|&v| [v, -v]).collect();
+        values.iter().flat_map(|&v| [v, -v]).collect()
+    }
+
+    /// How many representable `f32`s lie from `from` to `to` (both
+    /// finite, neither NaN), counted with sign: floats of one sign are
+    /// ordered like their bit patterns.
+    fn steps_between(from: f32, to: f32) -> i64 {
+        let key = |x: f32| {
+            let bits = i64::from(x.to_bits() & 0x7fff_ffff);
+            if x.is_sign_negative() { -bits } else { bits }
+        };
+        key(to) - key(from)
+    }
+
+    /// The step goes one or two representable floats the offset's way from
+    /// every normal coordinate, goes at most two from a zero or a
+    /// subnormal (which need none: a sum whose result is zero or subnormal
+    /// is exact, so there is no rounding to undo), keeps infinities and NaN
+    /// as they are, and does nothing where the offset is zero. NaN offsets are left out: a NaN offset
+    /// makes `moved` NaN, which is then kept.
+    #[test]
+    fn the_step_is_one_or_two_floats_the_offsets_way() {
         let offsets = [
             0.0,
             -0.0,
@@ -142,16 +142,55 @@ mod tests {
             -f32::MAX,
             f32::INFINITY,
             f32::NEG_INFINITY,
-            f32::NAN,
         ];
-        for &value in &values {
-            for &offset in &offsets {
-                assert_eq!(
-                    one_ulp_towards(value, offset).to_bits(),
-                    reference(value, offset).to_bits(),
-                    "{value:e} ({:#x}) towards {offset:e}",
-                    value.to_bits()
-                );
+        for value in coordinates() {
+            for offset in offsets {
+                let stepped = step_past_rounding(Vec3A::splat(value), Vec3A::splat(offset)).x;
+                let context = format!("{value:e} ({:#x}) towards {offset:e}", value.to_bits());
+                if value.is_nan() {
+                    assert!(stepped.is_nan(), "{context}");
+                } else if offset == 0.0 || value.is_infinite() {
+                    assert_eq!(stepped.to_bits(), value.to_bits(), "{context}");
+                } else if value.abs() < f32::MIN_POSITIVE {
+                    // Zero or subnormal: no step is needed, and the step
+                    // rounds to nothing or to the spacing there.
+                    let steps = steps_between(value, stepped) * offset.signum() as i64;
+                    assert!((0..=2).contains(&steps), "{context}: {steps} steps");
+                } else if stepped.is_infinite() {
+                    // Stepping up from f32::MAX overflows, as next_up does.
+                    assert_eq!(value.abs(), f32::MAX, "{context}");
+                } else {
+                    let steps = steps_between(value, stepped) * offset.signum() as i64;
+                    assert!((1..=2).contains(&steps), "{context}: {steps} steps");
+                }
+            }
+        }
+    }
+
+    /// What the step is for: however the addition `p + offset` rounds, the
+    /// origin lies at least the full offset away from `p` on every axis,
+    /// measured exactly (in f64, where the difference of two `f32`s is
+    /// exact).
+    #[test]
+    fn the_origin_is_never_short_of_the_exact_offset() {
+        let finite: Vec<f32> = coordinates()
+            .into_iter()
+            .filter(|v| v.is_finite() && v.abs() < 1e30)
+            .collect();
+        for &p in &finite {
+            for &offset in &[1e-7_f32, 3.3e-5, 0.01, 0.7, 1.1e3, 5e7] {
+                for offset in [offset * p.abs().max(1e-20), offset] {
+                    for offset in [offset, -offset] {
+                        let moved = Vec3A::splat(p) + Vec3A::splat(offset);
+                        let origin = step_past_rounding(moved, Vec3A::splat(offset)).x;
+                        let travelled =
+                            (f64::from(origin) - f64::from(p)) * f64::from(offset.signum());
+                        assert!(
+                            travelled >= f64::from(offset.abs()),
+                            "p = {p:e}, offset {offset:e}: origin {origin:e} is only {travelled:e} away"
+                        );
+                    }
+                }
             }
         }
     }
