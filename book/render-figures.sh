@@ -145,6 +145,8 @@ render rough-reflection scenes/rough-reflection.toml "$images/rough-reflection-s
     --gloss-estimator seed --gloss-rays 16 --spp 1
 render rough-reflection scenes/rough-reflection.toml "$images/rough-reflection-importance-16-rays.png" \
     --gloss-rays 16 --spp 1
+# The rough mirrors that chapter 3 renders beside Mitsuba 3 (tests/peer/).
+render rough-reflection scenes/rough-mirrors.toml "$images/rough-mirrors.png"
 
 # The 2005 project's eight images (commands from the scenes' headers).
 for scene in scenes/rough-seed-*.toml; do

@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
 """Time to equal error against Mitsuba 3, on the same machine, in one run.
 
-Translates a chapter-2 scene, or a chapter-4 scene with a thin lens, into
-Mitsuba's scene dict (`translate.py`), renders one converged image with each
+Translates a chapter-2 scene, a chapter-4 scene with a thin lens, or a
+chapter-3 scene of rough mirrors into Mitsuba's scene dict (`translate.py`;
+the rough mirror is the BSDF plugin `phong_lobe.py`, which Mitsuba's own
+chi-square test checks first), renders one converged image with each
 renderer and checks that the two agree (the test of the translation), takes
-their mean as the reference, then times Mitsuba's `direct` integrator at 16
-and 256 spp and our chapter's binary (`soft-shadows`, or `depth-of-field`
-for a scene with a lens) at a ladder of spp in several configurations,
-interleaved, for a few seeds.
+their mean as the reference, then times Mitsuba (its `direct` integrator,
+or `path` for rough mirrors) at 16 and 256 spp and our chapter's binary
+(`soft-shadows`, `depth-of-field` for a scene with a lens,
+`rough-reflection` for rough mirrors) at a ladder of spp in several
+configurations, interleaved, for a few seeds.
 For each configuration it prints the time ours takes to reach Mitsuba's
 16-spp and 256-spp RMSE (log-log interpolation between the two rungs that
 bracket it) as a ratio to Mitsuba's time: below 1 is faster. Times are render
@@ -18,6 +21,7 @@ Install once:  tests/peer/install.sh
 Run:           python3 tests/peer/peer.py            (writes target/peer/)
 For the book:  python3 tests/peer/peer.py --book     (writes book/src/reports/)
 Chapter 4:     python3 tests/peer/peer.py --book --scene scenes/thin-lens.toml
+Chapter 3:     python3 tests/peer/peer.py --book --scene scenes/rough-mirrors.toml
 The table goes to peer-mitsuba-SCENE.md, SCENE the scene file's stem.
 """
 
@@ -57,6 +61,18 @@ CONFIGURATIONS = {
         ("`--lens-sampler independent`", ["--lens-sampler", "independent"]),
         ("`--light-sampling area`", ["--light-sampling", "area"]),
     ],
+    # Chapter 3 on rough mirrors: the sources of the lobe's directions,
+    # importance-sampled. Left out: uniform directions, whose error at
+    # 1024 spp is still above Mitsuba's 16-spp error (its time to either
+    # target is an extrapolation far past the ladder), and the 16-ray
+    # splitting, whose ray tree at every rough hit to 6 bounces runs into
+    # the per-sample budget.
+    "rough-reflection": [
+        ("default (Sobol, adaptive spp; importance-sampled lobe)", []),
+        ("`--uniform-spp`", ["--uniform-spp"]),
+        ("`--sampler stratified --uniform-spp`", ["--sampler", "stratified", "--uniform-spp"]),
+        ("`--sampler stratified`", ["--sampler", "stratified"]),
+    ],
 }
 #: Our spp ladders, dense enough that the log-log line between two rungs
 #: follows the error curve: perfect squares for the stratified sampler, and
@@ -95,6 +111,13 @@ def parse_arguments():
         "--check-only", action="store_true", help="stop after the translation's check"
     )
     parser.add_argument(
+        "--path-depth-offset",
+        type=int,
+        default=0,
+        help="add this to the path integrator's depth (a rough-mirror scene): to see the "
+        "translation's check fail on a translation one bounce short (-1)",
+    )
+    parser.add_argument(
         "--binary", help="our chapter's binary for the scene (default: build it with cargo)"
     )
     parser.add_argument("--out", default="target/peer", help="output directory")
@@ -107,16 +130,20 @@ def parse_arguments():
 class Mitsuba:
     """Mitsuba 3 on its LLVM backend, with a given number of threads."""
 
-    def __init__(self, threads, integrator):
+    def __init__(self, threads, integrator, path_depth_offset=0):
         import drjit
         import mitsuba
 
+        import phong_lobe
+
         mitsuba.set_variant("llvm_ad_rgb")
         drjit.set_thread_count(threads)
+        phong_lobe.register(mitsuba, drjit)
         self.mi, self.dr = mitsuba, drjit
         self.integrator = {"type": "direct"}
         if integrator == "light-only":
             self.integrator.update(emitter_samples=1, bsdf_samples=0)
+        self.path_depth_offset = path_depth_offset
         self.loaded = {}
 
     def scene(self, description, width, height, spp):
@@ -125,6 +152,8 @@ class Mitsuba:
             scene_dict = translate.translate(
                 self.mi, description, width, height, spp, 0, self.integrator
             )
+            if scene_dict["integrator"]["type"] == "path":
+                scene_dict["integrator"]["max_depth"] += self.path_depth_offset
             self.loaded[key] = self.mi.load_dict(scene_dict)
             # A warm-up render compiles and caches the kernels. `eval` only
             # launches it: without the wait, the first timed render also
@@ -186,10 +215,43 @@ class Ours:
 
 
 def chapter_binary(description):
-    """Our binary for a scene: chapter 4's if its camera has a lens (the
-    fields of chapter 4's `[camera]`), else chapter 2's."""
+    """Our binary for a scene: chapter 3's if its materials are rough
+    mirrors (the scene is then rough mirrors only, or untranslatable),
+    chapter 4's if its camera has a lens (the fields of chapter 4's
+    `[camera]`), else chapter 2's."""
+    if any(translate.is_rough_mirror(m) for m in description.get("materials", {}).values()):
+        return "rough-reflection"
     lens_fields = {"aperture_radius", "focus_distance", "aperture", "screen_lens"}
     return "depth-of-field" if lens_fields & set(description["camera"]) else "soft-shadows"
+
+
+def check_lobe_plugin(mitsuba, description):
+    """Mitsuba's chi-square test of `phong_lobe`'s sampling against its own
+    density, at each rough mirror's exponent, for a view near the normal and
+    one at 53 degrees: the plugin is written from the formulas, not from our
+    code, so the comparison then checks our estimators too. Significance
+    level 1%, Mitsuba's default; the density is integrated over each cell
+    at 32 x 32 points so that a lobe of exponent 800 is resolved."""
+    from mitsuba.chi2 import BSDFAdapter, ChiSquareTest, SphericalDomain
+
+    exponents = sorted({float(m["mirror_exponent"])
+                        for m in description.get("materials", {}).values()
+                        if translate.is_rough_mirror(m)})
+    near_normal = [0.3, 0.2, math.sqrt(1 - 0.3**2 - 0.2**2)]
+    for exponent in exponents:
+        for wi in (near_normal, [0.8, 0.0, 0.6]):
+            sample, pdf = BSDFAdapter(
+                "phong_lobe",
+                f'<float name="exponent" value="{exponent}"/><rgb name="weight" value="1"/>',
+                wi=wi,
+            )
+            test = ChiSquareTest(domain=SphericalDomain(), sample_func=sample, pdf_func=pdf,
+                                 sample_dim=3, res=101, ires=32)
+            if not test.run():
+                sys.exit(f"phong_lobe fails Mitsuba's chi-square test at exponent {exponent}, "
+                         f"wi = {wi}: its sampling does not match its density")
+    print(f"phong_lobe passes Mitsuba's chi-square test at exponents "
+          f"{', '.join(f'{e:g}' for e in exponents)}", file=sys.stderr)
 
 
 def machine():
@@ -240,7 +302,7 @@ def main():
     render_table = description.get("render", {})
     width = args.width or render_table.get("width", 320)
     height = args.height or render_table.get("height", 240)
-    mitsuba = Mitsuba(args.threads, args.mitsuba_integrator)
+    mitsuba = Mitsuba(args.threads, args.mitsuba_integrator, args.path_depth_offset)
     # Refuse an untranslatable scene before building or rendering anything.
     try:
         scene_dict = translate.translate(
@@ -249,7 +311,15 @@ def main():
     except translate.Untranslatable as error:
         sys.exit(f"{args.scene}: Mitsuba cannot render the same model: {error}")
     sensor_type = scene_dict["sensor"]["type"]
+    integrator = scene_dict["integrator"]
+    if integrator["type"] == "direct":
+        integrator_text = f"`direct` integrator ({args.mitsuba_integrator})"
+    else:
+        integrator_text = (f"`path` integrator to depth {integrator['max_depth'] + args.path_depth_offset} "
+                           "with the `phong_lobe` plugin")
     package = chapter_binary(description)
+    if package == "rough-reflection":
+        check_lobe_plugin(mitsuba, description)
     configurations = CONFIGURATIONS[package]
     binary = args.binary
     if binary is None:
@@ -313,8 +383,8 @@ def main():
     lines = [
         f"Generated by `{command}`. "
         f"Scene `{args.scene}` at {width}x{height}, {args.threads} threads, median of "
-        f"{args.seeds} seeds; ours `{package}`; Mitsuba 3.9.1 `llvm_ad_rgb`, `direct` integrator "
-        f"({args.mitsuba_integrator}), `{sensor_type}` sensor, stratified sampler. Load average "
+        f"{args.seeds} seeds; ours `{package}`; Mitsuba 3.9.1 `llvm_ad_rgb`, {integrator_text}, "
+        f"`{sensor_type}` sensor, stratified sampler. Load average "
         f"{load_before:.1f} before, {load_after:.1f} after. {machine()}",
         "",
         "| Mitsuba | " + " | ".join(f"{spp} spp" for spp in TARGET_SPP) + " |",

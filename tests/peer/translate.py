@@ -1,19 +1,38 @@
 """Our TOML scene format, translated into a Mitsuba 3 scene dict.
 
-Only the part of the format that Mitsuba's `direct` integrator renders with
-the same model is translated: spheres, rectangles and planes with diffuse
-albedo (Lambert, albedo / pi), rectangle lights of uniform radiance (one-sided,
-emitting along edge_u x edge_v) and point lights (intensity, inverse-square
-falloff), the pinhole camera with its vertical field of view, and chapter
-4's thin lens with a disk aperture (Mitsuba's `thinlens` sensor, see
-`sensor`). Anything else (textures, Phong highlights, mirrors and chapter
-3's rough lobes, glass, ambient terms, triangles, zero-size lights, a
-background colour, the square aperture, the 2005 project's screen lens,
-chapter 5's moving shapes and shutter) raises `Untranslatable` naming the field, rather than rendering something
-that only looks like the same scene.
+Only the part of the format that Mitsuba renders with the same model is
+translated, in one of two kinds of scene:
+
+- Direct light (chapters 2 and 4), for Mitsuba's `direct` integrator:
+  spheres, rectangles and planes with diffuse albedo (Lambert, albedo / pi),
+  rectangle lights of uniform radiance (one-sided, emitting along
+  edge_u x edge_v) and point lights (intensity, inverse-square falloff), the
+  pinhole camera with its vertical field of view, and chapter 4's thin lens
+  with a disk aperture (Mitsuba's `thinlens` sensor, see `sensor`).
+- Rough mirrors (chapter 3), for Mitsuba's `path` integrator: the same
+  shapes, lights and cameras, with materials that are a rough mirror and
+  nothing else (`mirror` with a finite `mirror_exponent`, as the plugin
+  `phong_lobe.py`), and the background colour as a constant emitter. Our
+  recursion traces a rough mirror's lobe to `max_depth` bounces and sees the
+  background where a ray leaves the scene, which is a path tracer's sum
+  over paths of at most `max_depth + 1` segments when no surface has a
+  diffuse part. With one, the two differ: our diffuse surfaces take direct
+  light only, a path tracer's take all of it. So a scene mixing the two
+  kinds is refused.
+
+Anything else (textures, Phong highlights, perfect mirrors, glass and rough
+refraction, ambient terms, triangles, zero-size lights, the square
+aperture, the 2005 project's screen lens, chapter 5's moving shapes and
+shutter) raises `Untranslatable` naming the field, rather than rendering
+something that only looks like the same scene.
 
 An infinite plane becomes a square of side `2 * PLANE_HALF_SIZE` centred
 under the camera: so far out that its edge receives no measurable light.
+Its edge is seen, though, where a bright background meets it at the
+horizon (a ray from 1.6 m above it passes the edge within 1.6e-4 rad of
+the horizon, and sees the background there instead of the plane), so a
+plane in a scene with a background is refused: such a scene gives its
+floor as a rectangle, the same shape in both renderers.
 """
 
 import math
@@ -66,26 +85,75 @@ def rectangle_transform(mi, corner, edge_u, edge_v):
 
 
 #: Fields of a material that are lobes Mitsuba has no plugin for here: the
-#: Phong lobe and chapter 3's rough mirror and refraction (Phong lobes about
-#: the mirror direction) would each need a BSDF plugin written for them.
-PHONG_LOBES = ("specular", "exponent", "mirror_exponent", "transmission_exponent")
+#: Phong highlight and chapter 3's rough refraction would each need a BSDF
+#: plugin of their own.
+PHONG_LOBES = ("specular", "exponent", "transmission_exponent")
+
+
+def is_rough_mirror(material):
+    """A material that reflects only through chapter 3's rough mirror lobe."""
+    return "mirror_exponent" in material and math.isfinite(float(material["mirror_exponent"]))
 
 
 def diffuse(name, material):
-    lobes = [field for field in PHONG_LOBES if field in material]
+    lobes = [field for field in PHONG_LOBES + ("mirror_exponent",) if field in material]
     others = sorted(set(material) - {"albedo"} - set(lobes))
     reasons = []
     if lobes:
-        reasons.append(f"{', '.join(lobes)} (Phong lobes; Mitsuba has no plugin for them)")
+        reasons.append(f"{', '.join(lobes)} (Phong lobes; Mitsuba has no plugin for them here)")
     if others:
         reasons.append(f"{', '.join(others)} (only `albedo`)")
     if reasons:
         raise Untranslatable(f"material {name!r}: {', '.join(reasons)}")
-    # Two-sided, as our shading uses the side the ray arrives from.
+    # Two-sided, as our shading uses the side the ray arrives from. A
+    # material names only the lobes it has: no `albedo` is black.
     return {
         "type": "twosided",
-        "bsdf": {"type": "diffuse", "reflectance": rgb(material.get("albedo", 0.5))},
+        "bsdf": {"type": "diffuse", "reflectance": rgb(material.get("albedo", 0.0))},
     }
+
+
+def rough_mirror(name, material):
+    """Chapter 3's rough mirror as the `phong_lobe` plugin, two-sided."""
+    others = sorted(set(material) - {"mirror", "mirror_exponent", "albedo"})
+    albedo = material.get("albedo", 0.0)
+    if others or any(float(c) != 0.0 for c in rgb(albedo)["value"]):
+        fields = others + (["albedo"] if "albedo" in material else [])
+        raise Untranslatable(
+            f"material {name!r}: {', '.join(fields)} beside a rough mirror "
+            "(only `mirror` and `mirror_exponent`: a path tracer would give a diffuse "
+            "part the indirect light our recursion does not trace)"
+        )
+    return {
+        "type": "twosided",
+        "bsdf": {
+            "type": "phong_lobe",
+            "weight": rgb(material.get("mirror", 0.0)),
+            "exponent": float(material["mirror_exponent"]),
+        },
+    }
+
+
+def integrator(scene, direct):
+    """Mitsuba's integrator for `scene`: `direct` (as given) for a scene of
+    diffuse materials, the path tracer to our `max_depth` bounces for one
+    of rough mirrors (see the module's docs). Raises `Untranslatable` for a
+    scene with both."""
+    materials = scene.get("materials", {})
+    rough = sorted(name for name, material in materials.items() if is_rough_mirror(material))
+    if not rough:
+        return direct
+    plain = sorted(set(materials) - set(rough))
+    if plain:
+        raise Untranslatable(
+            f"materials {', '.join(map(repr, plain))} beside the rough mirrors "
+            f"{', '.join(map(repr, rough))}: a scene is translated with diffuse materials only "
+            "(Mitsuba's `direct`) or with rough mirrors only (its `path`)"
+        )
+    max_depth = int(scene.get("render", {}).get("max_depth", 5))
+    # Russian roulette from the depth Mitsuba ships with (5), as it ships:
+    # unbiased, and part of what its time buys.
+    return {"type": "path", "max_depth": max_depth + 1, "hide_emitters": False}
 
 
 def load(path):
@@ -139,13 +207,26 @@ def sensor(mi, camera, film, sampler):
     return result
 
 
-def translate(mi, scene, width, height, spp, seed, integrator):
+def translate(mi, scene, width, height, spp, seed, direct):
     """The Mitsuba scene dict for `scene` (a parsed TOML table), rendered at
-    `width` x `height` with `spp` samples of Mitsuba's stratified sampler.
+    `width` x `height` with `spp` samples of Mitsuba's stratified sampler,
+    with the integrator `direct` for a scene of diffuse materials.
     Raises `Untranslatable` naming every field it cannot translate, not only
     the first."""
-    refused = [f"`{key}` is not translated" for key in ("background", "textures", "triangles")
-               if scene.get(key)]
+    rough = any(is_rough_mirror(m) for m in scene.get("materials", {}).values())
+    # The background lights nothing in a scene of diffuse materials (they
+    # take light from the lights alone), and is seen in rough mirrors.
+    untranslated = ("textures", "triangles") + (() if rough else ("background",))
+    refused = [f"`{key}` is not translated" for key in untranslated if scene.get(key)]
+    if rough and scene.get("point_lights"):
+        # Our rough mirrors see a light only by tracing a ray into it, and a
+        # ray never hits a point; a path tracer's light samples reach it.
+        refused.append("`point_lights` beside rough mirrors: our recursion never sees a point "
+                       "light in a rough mirror, Mitsuba's light samples do")
+    if rough and "background" in scene and scene.get("planes"):
+        refused.append("`planes` with a `background`: Mitsuba's stand-in square for an infinite "
+                       "plane shows its edge against the background at the horizon (give the "
+                       "floor as a rectangle)")
     # Mitsuba 3.9.1 has no moving shapes: its sensors' shutter_open and
     # shutter_close give each ray a time, but no shape, emitter or BSDF
     # plugin reads it (mitsuba3 issue #1343; it has no AnimatedTransform).
@@ -177,10 +258,15 @@ def translate(mi, scene, width, height, spp, seed, integrator):
     sampler = {"type": "stratified", "sample_count": spp, "seed": seed}
     result = {
         "type": "scene",
-        "integrator": integrator,
+        "integrator": attempt(integrator, scene, direct),
         "sensor": attempt(sensor, mi, camera, film, sampler),
     }
-    materials = {name: attempt(diffuse, name, m) for name, m in scene.get("materials", {}).items()}
+    materials = {
+        name: attempt(rough_mirror if is_rough_mirror(m) else diffuse, name, m)
+        for name, m in scene.get("materials", {}).items()
+    }
+    if rough and "background" in scene:
+        result["background"] = {"type": "constant", "radiance": rgb(scene["background"])}
     for index, sphere in enumerate(scene.get("spheres", [])):
         result[f"sphere_{index}"] = {
             "type": "sphere",
