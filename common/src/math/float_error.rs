@@ -46,9 +46,12 @@ pub fn offset_ray_origin(p: Vec3A, error: Vec3A, normal: Vec3A, direction: Vec3A
 ///
 /// The step is `|moved| ε` (with `ε = 2⁻²³`, `f32::EPSILON`). A float of
 /// magnitude in `[2ᵉ, 2ᵉ⁺¹)` has neighbours `2ᵉ ε` apart, so `|moved| ε`
-/// is at least that spacing and less than twice it; the product is exact,
-/// a multiplication by a power of two. Adding it therefore lands at least
-/// one neighbour away, whichever way it rounds. `f32::next_up` and
+/// is at least that spacing and less than twice it. The product is exact
+/// (a multiplication by a power of two) unless it falls below the normal
+/// range, and there it rounds to a multiple of the smallest subnormal,
+/// which the spacing also is, so it stays between one and two spacings.
+/// Adding it therefore lands one or two neighbours away, whichever way it
+/// rounds. `f32::next_up` and
 /// `next_down` would step exactly one, but one axis at a time, each with a
 /// branch on a sign that is as often positive as negative; this is four
 /// vector operations for all three axes at once. The `min` keeps an
