@@ -146,15 +146,20 @@ class Mitsuba:
         self.path_depth_offset = path_depth_offset
         self.loaded = {}
 
+    def translate(self, description, width, height, spp):
+        """The scene dict Mitsuba renders `description` from (raises
+        `translate.Untranslatable`), with `--path-depth-offset` applied."""
+        scene_dict = translate.translate(
+            self.mi, description, width, height, spp, 0, self.integrator
+        )
+        if scene_dict["integrator"]["type"] == "path":
+            scene_dict["integrator"]["max_depth"] += self.path_depth_offset
+        return scene_dict
+
     def scene(self, description, width, height, spp):
         key = (width, height, spp)
         if key not in self.loaded:
-            scene_dict = translate.translate(
-                self.mi, description, width, height, spp, 0, self.integrator
-            )
-            if scene_dict["integrator"]["type"] == "path":
-                scene_dict["integrator"]["max_depth"] += self.path_depth_offset
-            self.loaded[key] = self.mi.load_dict(scene_dict)
+            self.loaded[key] = self.mi.load_dict(self.translate(description, width, height, spp))
             # A warm-up render compiles and caches the kernels. `eval` only
             # launches it: without the wait, the first timed render also
             # paid for the rest of the warm-up (twice the time at 16 and at
@@ -305,9 +310,7 @@ def main():
     mitsuba = Mitsuba(args.threads, args.mitsuba_integrator, args.path_depth_offset)
     # Refuse an untranslatable scene before building or rendering anything.
     try:
-        scene_dict = translate.translate(
-            mitsuba.mi, description, width, height, 1, 0, mitsuba.integrator
-        )
+        scene_dict = mitsuba.translate(description, width, height, 1)
     except translate.Untranslatable as error:
         sys.exit(f"{args.scene}: Mitsuba cannot render the same model: {error}")
     sensor_type = scene_dict["sensor"]["type"]
@@ -315,7 +318,7 @@ def main():
     if integrator["type"] == "direct":
         integrator_text = f"`direct` integrator ({args.mitsuba_integrator})"
     else:
-        integrator_text = (f"`path` integrator to depth {integrator['max_depth'] + args.path_depth_offset} "
+        integrator_text = (f"`path` integrator to depth {integrator['max_depth']} "
                            "with the `phong_lobe` plugin")
     package = chapter_binary(description)
     if package == "rough-reflection":

@@ -38,6 +38,10 @@ def register(mi, dr):
             self.m_components = [reflection]
             self.m_flags = reflection
 
+        def both_above(self, si, wo):
+            # Light arrives and leaves on the side of the shading normal.
+            return (mi.Frame3f.cos_theta(si.wi) > 0) & (mi.Frame3f.cos_theta(wo) > 0)
+
         def mirror_axis(self, si):
             # R = 2 (wi . n) n - wi, with n = +z in the local frame.
             return mi.Vector3f(-si.wi.x, -si.wi.y, si.wi.z)
@@ -55,7 +59,7 @@ def register(mi, dr):
             sin_phi, cos_phi = dr.sincos(2.0 * math.pi * sample2.y)
             local = mi.Vector3f(sin_alpha * cos_phi, sin_alpha * sin_phi, cos_alpha)
             wo = mi.Frame3f(axis).to_world(local)
-            above = (mi.Frame3f.cos_theta(si.wi) > 0) & (mi.Frame3f.cos_theta(wo) > 0)
+            above = self.both_above(si, wo)
             bs = mi.BSDFSample3f()
             bs.wo = wo
             bs.pdf = dr.select(above, self.lobe_pdf(axis, wo), 0.0)
@@ -66,12 +70,12 @@ def register(mi, dr):
             return bs, dr.select(valid, self.weight, mi.Color3f(0.0))
 
         def eval(self, ctx, si, wo, active=True):
-            above = (mi.Frame3f.cos_theta(si.wi) > 0) & (mi.Frame3f.cos_theta(wo) > 0)
+            above = self.both_above(si, wo)
             value = self.weight * self.lobe_pdf(self.mirror_axis(si), wo)
             return dr.select(active & above, value, mi.Color3f(0.0))
 
         def pdf(self, ctx, si, wo, active=True):
-            above = (mi.Frame3f.cos_theta(si.wi) > 0) & (mi.Frame3f.cos_theta(wo) > 0)
+            above = self.both_above(si, wo)
             return dr.select(active & above, self.lobe_pdf(self.mirror_axis(si), wo), 0.0)
 
         def eval_pdf(self, ctx, si, wo, active=True):

@@ -14,8 +14,8 @@
 //! text diff; `cargo insta review` still accepts or rejects the change.
 
 use crate::film::Film;
-use crate::image_io::linear_to_srgb8;
 use crate::image_io::png::{decode_rgb8_png, encode_rgb8_png};
+use crate::image_io::{linear_to_srgb8, srgb8_pixels_to_linear};
 use crate::math::Vec3A;
 use crate::stats::false_colour_difference;
 use std::fmt::Write;
@@ -149,17 +149,11 @@ pub fn check_snapshot(
     let [r, g, b] = mean(&film.pixels);
     let summary = match &old {
         Some((width, height, old)) if (*width, *height) == (film.width, film.height) => {
-            let old_pixels: Vec<Vec3A> = old
-                .chunks_exact(3)
-                .map(|p| Vec3A::from_array([p[0], p[1], p[2]].map(crate::image_io::srgb_to_linear)))
-                .collect();
             // Both sides as the stored image holds them, 8-bit sRGB back
             // to linear: the film's own values above 1 would otherwise
             // count as differences from the stored image's clipped 1.
-            let new_pixels: Vec<Vec3A> = srgb
-                .chunks_exact(3)
-                .map(|p| Vec3A::from_array([p[0], p[1], p[2]].map(crate::image_io::srgb_to_linear)))
-                .collect();
+            let old_pixels = srgb8_pixels_to_linear(old);
+            let new_pixels = srgb8_pixels_to_linear(&srgb);
             let count = old_pixels
                 .iter()
                 .zip(&new_pixels)

@@ -10,7 +10,9 @@ pub mod png;
 mod srgb;
 mod write;
 
-pub use srgb::{linear_to_srgb, linear_to_srgb8, srgb_to_linear};
+pub use srgb::{
+    linear_to_srgb, linear_to_srgb8, srgb_to_linear, srgb8_pixels_to_linear, srgb8_to_linear_rgb,
+};
 pub use write::{
     ImageFormat, MAX_READ_PIXELS, encode_linear_image, read_linear_image, write_atomically,
     write_linear_image,

@@ -1,5 +1,6 @@
 //! The sRGB transfer function (IEC 61966-2-1), exactly, not as gamma 2.2.
 
+use glam::Vec3A;
 use std::sync::LazyLock;
 
 /// Encodes a linear value in [0, 1] (values outside are clamped) to sRGB.
@@ -35,6 +36,18 @@ static DECODE_TABLE: LazyLock<[f32; 256]> = LazyLock::new(|| {
 /// Decodes an 8-bit sRGB code to a linear value in [0, 1].
 pub fn srgb_to_linear(code: u8) -> f32 {
     DECODE_TABLE[code as usize]
+}
+
+/// Decodes a pixel's three 8-bit sRGB codes to linear RGB.
+pub fn srgb8_to_linear_rgb([r, g, b]: [u8; 3]) -> Vec3A {
+    Vec3A::new(srgb_to_linear(r), srgb_to_linear(g), srgb_to_linear(b))
+}
+
+/// Decodes rows of 8-bit sRGB pixels (`rgb` per pixel) to linear RGB.
+pub fn srgb8_pixels_to_linear(rgb: &[u8]) -> Vec<Vec3A> {
+    rgb.chunks_exact(3)
+        .map(|p| srgb8_to_linear_rgb([p[0], p[1], p[2]]))
+        .collect()
 }
 
 #[cfg(test)]

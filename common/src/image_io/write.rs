@@ -1,6 +1,6 @@
 //! Writing linear images as PNG or EXR, atomically, and reading them back.
 
-use super::srgb::{linear_to_srgb8, srgb_to_linear};
+use super::srgb::{linear_to_srgb8, srgb8_pixels_to_linear};
 use crate::math::Vec3A;
 use std::fs;
 use std::io::{BufWriter, Cursor, Seek, Write};
@@ -184,17 +184,7 @@ pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> 
             let max_bytes = 3 * MAX_READ_PIXELS as usize + (1 << 20);
             let (width, height, rgb) =
                 super::png::decode_rgb8_png(path, max_bytes).map_err(fail)?;
-            let pixels = rgb
-                .chunks_exact(3)
-                .map(|p| {
-                    Vec3A::new(
-                        srgb_to_linear(p[0]),
-                        srgb_to_linear(p[1]),
-                        srgb_to_linear(p[2]),
-                    )
-                })
-                .collect();
-            Ok((width, height, pixels))
+            Ok((width, height, srgb8_pixels_to_linear(&rgb)))
         }
         ImageFormat::Exr => {
             use exr::prelude::{ReadChannels, ReadLayers, read};

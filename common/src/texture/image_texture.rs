@@ -7,7 +7,7 @@
 //! the image in both directions and interpolate bilinearly between texel
 //! centres.
 
-use crate::image_io::srgb_to_linear;
+use crate::image_io::srgb8_to_linear_rgb;
 use crate::math::{Vec2, Vec3A};
 use std::fmt;
 use std::sync::Arc;
@@ -83,11 +83,7 @@ impl ImageTexture {
         let y = y.rem_euclid(texels.height as i64) as usize;
         let start = 3 * (y * texels.width as usize + x);
         let rgb = &texels.srgb[start..start + 3];
-        Vec3A::new(
-            srgb_to_linear(rgb[0]),
-            srgb_to_linear(rgb[1]),
-            srgb_to_linear(rgb[2]),
-        )
+        srgb8_to_linear_rgb([rgb[0], rgb[1], rgb[2]])
     }
 
     /// The bilinearly filtered colour at `uv`; v = 0 is the image's top row.
