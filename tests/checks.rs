@@ -1,7 +1,8 @@
 //! The cross-chapter checks, as one test binary with a module per concern:
 //! every scene renders finite with every chapter that can draw it, the same
 //! scene and seed give the same bytes on 1 and 2 threads, the BVH changes no
-//! byte, and the fuzzed scene loader never panics.
+//! byte, the fuzzed scene loader never panics, and radiance beyond `f32`'s
+//! range leaves every pixel finite.
 //!
 //! One binary, not one per file, because each test binary links all five
 //! chapters' renderers, and because cargo runs test binaries one after
@@ -16,3 +17,4 @@ mod acceleration;
 mod determinism;
 mod every_scene;
 mod fuzz_scenes;
+mod too_bright;

@@ -64,8 +64,15 @@ fn small(scene: &Scene, spp: u32) -> RenderSettings {
 }
 
 /// Fails, naming `label` and the pixel, unless every pixel of `render` is
-/// finite and non-negative.
+/// finite and non-negative, and no sample needed the film's repair (which
+/// keeps pixels finite whatever the tracer returns, so it is the samples
+/// that must be checked).
 fn assert_finite_non_negative(render: &Render, label: &str) {
+    assert!(
+        render.repairs.none(),
+        "{label}: samples repaired: {:?}",
+        render.repairs
+    );
     let width = render.film.width;
     for (index, pixel) in render.film.pixels.iter().enumerate() {
         let (x, y) = (index as u32 % width, index as u32 / width);
@@ -100,7 +107,7 @@ fn every_scene_renders_finite_non_negative_pixels_with_adaptive_spp() {
 }
 
 /// Each chapter's default render, by chapter number.
-const CHAPTERS: [(u32, RenderFn); 5] = [
+pub(crate) const CHAPTERS: [(u32, RenderFn); 5] = [
     (1, whitted::render),
     (2, soft_shadows::render),
     (3, rough_reflection::render),

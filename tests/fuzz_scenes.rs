@@ -213,6 +213,11 @@ fn check(bytes: &[u8], path: &Path) -> Result<bool, String> {
     if let Some(pixel) = render.film.pixels.iter().find(|p| !p.is_finite()) {
         return Err(format!("a pixel is {pixel}"));
     }
+    // The film keeps pixels finite by repairing samples, so the samples are
+    // what show a tracer's NaN.
+    if render.repairs.undefined > 0 {
+        return Err(format!("{} samples were NaN", render.repairs.undefined));
+    }
     Ok(true)
 }
 

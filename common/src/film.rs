@@ -3,9 +3,91 @@
 //! Each pixel is the plain average of its samples (a box filter the size of
 //! the pixel). The film also keeps the variance of that average, estimated
 //! from the samples, which the statistical reference tests need.
+//!
+//! Every sample passes through [`SampleRepairs::finite`] on its way in, so
+//! that no pixel of any render is infinite or NaN (not a number), whatever
+//! the scene: see there for why a sample can need it.
 
 use crate::math::Vec3A;
 use glam::DVec3;
+
+// ANCHOR: sample_repairs
+/// Counts of the samples the film could not average as they came, and
+/// repairs them.
+///
+/// Every input a scene may hold is a finite `f32`, but finite values can
+/// still multiply or add to more than `f32` holds (about 3.4e38): a point
+/// light of 1e37 W/sr five centimetres above a floor gives an irradiance
+/// of 4e39, and a background and an ambient term of 3e38 each sum to 6e38.
+/// The radiance is then +∞, and `∞ − ∞` in the pixel's running mean makes
+/// the whole pixel NaN. No bound on each input can rule that out, since
+/// the geometry (`1/r²`, a lobe's `(n + 2)/2π`) multiplies them. So the
+/// film repairs the sample instead, at the one place every sample passes:
+///
+/// - a channel above `f32::MAX` (+∞) is **saturated** to `f32::MAX`: its
+///   true value was at least that, so the pixel stays as bright as `f32`
+///   can say;
+/// - a NaN or −∞ channel (from `0 · ∞` or `∞ − ∞` on the way, or from a
+///   bug) has no value to keep, and is counted as **undefined** and made
+///   black, as pbrt-v4 does with such samples.
+///
+/// The counts are not hidden: the binary warns when either is non-zero,
+/// and the tests of ordinary and hard scenes check that both are zero, so
+/// a repair never hides an estimator's bug.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SampleRepairs {
+    /// Samples with a channel beyond `f32`'s range, saturated to `f32::MAX`.
+    pub saturated: u64,
+    /// Samples with a NaN or −∞ channel, made black there.
+    pub undefined: u64,
+}
+
+impl SampleRepairs {
+    /// `radiance`, repaired if it must be, and counted if it was.
+    #[inline]
+    pub fn finite(&mut self, radiance: Vec3A) -> Vec3A {
+        if radiance.is_finite() {
+            return radiance;
+        }
+        self.repair(radiance)
+    }
+
+    /// The rare path of [`SampleRepairs::finite`], kept out of line.
+    #[cold]
+    #[inline(never)]
+    fn repair(&mut self, radiance: Vec3A) -> Vec3A {
+        let undefined = |c: f32| c.is_nan() || c == f32::NEG_INFINITY;
+        let channels = radiance.to_array();
+        if channels.into_iter().any(undefined) {
+            self.undefined += 1;
+        } else {
+            self.saturated += 1;
+        }
+        // Finite channels are kept as they are.
+        Vec3A::from(channels.map(|c| if undefined(c) { 0.0 } else { c.min(f32::MAX) }))
+    }
+
+    /// True if no sample needed a repair.
+    pub fn none(&self) -> bool {
+        *self == Self::default()
+    }
+}
+
+impl std::ops::AddAssign for SampleRepairs {
+    fn add_assign(&mut self, other: Self) {
+        self.saturated += other.saturated;
+        self.undefined += other.undefined;
+    }
+}
+
+impl std::ops::Add for SampleRepairs {
+    type Output = Self;
+    fn add(mut self, other: Self) -> Self {
+        self += other;
+        self
+    }
+}
+// ANCHOR_END: sample_repairs
 
 /// Running mean and sum of squared deviations of one pixel's samples
 /// (Welford's method, Knuth TAOCP vol. 2, §4.2.2), in `f64`: thousands of
@@ -166,6 +248,41 @@ mod tests {
         assert!(!film.is_finite());
         film.pixels[1].y = f32::INFINITY;
         assert!(!film.is_finite());
+    }
+
+    #[test]
+    fn finite_samples_pass_untouched_and_others_are_repaired_and_counted() {
+        let mut repairs = SampleRepairs::default();
+        let ordinary = Vec3A::new(0.5, 1e30, f32::MAX);
+        assert_eq!(repairs.finite(ordinary), ordinary);
+        assert!(repairs.none());
+        let overflowed = repairs.finite(Vec3A::new(f32::INFINITY, 2.0, f32::INFINITY));
+        assert_eq!(overflowed, Vec3A::new(f32::MAX, 2.0, f32::MAX));
+        assert_eq!((repairs.saturated, repairs.undefined), (1, 0));
+        // A NaN channel is undefined even beside an infinite one.
+        let undefined = repairs.finite(Vec3A::new(f32::NAN, f32::INFINITY, 3.0));
+        assert_eq!(undefined, Vec3A::new(0.0, f32::MAX, 3.0));
+        let negative = repairs.finite(Vec3A::new(1.0, f32::NEG_INFINITY, 0.0));
+        assert_eq!(negative, Vec3A::new(1.0, 0.0, 0.0));
+        assert_eq!((repairs.saturated, repairs.undefined), (1, 2));
+        assert!(!repairs.none());
+    }
+
+    #[test]
+    fn saturated_samples_average_to_a_finite_pixel() {
+        // Without the repair, the second +inf sample gives inf - inf = NaN.
+        let mut repairs = SampleRepairs::default();
+        let mut pixel = PixelAccumulator::default();
+        for value in [f32::INFINITY, f32::INFINITY, 1.0, 0.0] {
+            pixel.add(repairs.finite(Vec3A::splat(value)));
+        }
+        let (mean, variance) = pixel.finish();
+        assert!(
+            mean.is_finite() && variance.is_finite(),
+            "{mean} {variance}"
+        );
+        assert_relative_eq!(mean.x, f32::MAX / 2.0, max_relative = 1e-6);
+        assert_eq!(repairs.saturated, 2);
     }
 
     #[test]

@@ -298,6 +298,10 @@ where
     if let Some(path) = &args.variance {
         write_linear_image(path, film.width, film.height, &film.variance)?;
     }
+    // Said even with --quiet: the image holds values the scene did not.
+    for warning in summary::repair_warnings(&result, &settings) {
+        eprintln!("{warning}");
+    }
     if !args.quiet {
         let strategy = flags.strategy(&settings);
         let line = Summary {

@@ -92,12 +92,65 @@ impl Summary<'_> {
     }
 }
 
+/// The warnings a render's repaired samples call for, one line each
+/// (none for an ordinary scene): see [`crate::film::SampleRepairs`].
+pub fn repair_warnings(render: &Render, settings: &RenderSettings) -> Vec<String> {
+    let samples = u64::from(settings.width) * u64::from(settings.height) * u64::from(settings.spp);
+    let repairs = &render.repairs;
+    let mut warnings = Vec::new();
+    if repairs.saturated > 0 {
+        warnings.push(format!(
+            "warning: {} of {samples} samples were brighter than a 32-bit float holds ({:.1e}) \
+             and were saturated to it: the scene's light is too strong for f32 somewhere (a \
+             strong light close to a surface, or radiances that add up past the limit)",
+            repairs.saturated,
+            f32::MAX
+        ));
+    }
+    if repairs.undefined > 0 {
+        warnings.push(format!(
+            "warning: {} of {samples} samples had no defined value (NaN) and were made black",
+            repairs.undefined
+        ));
+    }
+    warnings
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::film::Film;
     use crate::math::Vec3A;
     use crate::sampling::SamplerKind;
+
+    #[test]
+    fn repaired_samples_are_warned_of_and_an_ordinary_render_is_not() {
+        let settings = RenderSettings {
+            width: 2,
+            height: 1,
+            spp: 4,
+            ..RenderSettings::default()
+        };
+        let mut render = Render {
+            film: Film::black(2, 1),
+            rays: Default::default(),
+            repairs: Default::default(),
+            sample_counts: None,
+        };
+        assert!(repair_warnings(&render, &settings).is_empty());
+        render.repairs.saturated = 3;
+        render.repairs.undefined = 1;
+        let warnings = repair_warnings(&render, &settings);
+        assert_eq!(warnings.len(), 2, "{warnings:?}");
+        assert!(
+            warnings[0].starts_with("warning: 3 of 8 samples were brighter than"),
+            "{warnings:?}"
+        );
+        assert!(
+            warnings[1].starts_with("warning: 1 of 8 samples had no defined value"),
+            "{warnings:?}"
+        );
+    }
 
     #[test]
     fn the_summary_is_short_names_the_strategy_and_counts_rays_on_request() {
@@ -113,6 +166,7 @@ mod tests {
                 variance: vec![Vec3A::ZERO],
             },
             rays: Default::default(),
+            repairs: Default::default(),
             sample_counts: None,
         };
         render.rays.camera = 3_000_000;

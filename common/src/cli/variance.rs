@@ -7,7 +7,7 @@
 //! seeded batches is honest for every sampler.
 
 use crate::check::{BATCHES, render_in_batches};
-use crate::film::Film;
+use crate::film::{Film, SampleRepairs};
 use crate::render::{Progress, RayCounts, Render, RenderSettings};
 use crate::scene::Scene;
 
@@ -45,11 +45,13 @@ where
     R: Fn(&Scene, &RenderSettings, Progress) -> Result<Render, String>,
 {
     let mut rays = RayCounts::default();
+    let mut repairs = SampleRepairs::default();
     let mut refused = None;
     let film = render_in_batches(settings, BATCHES, |batch| {
         match render(scene, batch, Progress::Quiet) {
             Ok(render) => {
                 rays += render.rays;
+                repairs += render.repairs;
                 render.film
             }
             Err(message) => {
@@ -65,6 +67,7 @@ where
         None => Ok(Render {
             film,
             rays,
+            repairs,
             sample_counts: None,
         }),
     }

@@ -25,7 +25,7 @@
 //! a fresh set, seeded apart, for the other samplers.
 
 use super::{Progress, Render, RenderSettings, progress_bar};
-use crate::film::{Film, Moments, PixelAccumulator};
+use crate::film::{Film, Moments, PixelAccumulator, SampleRepairs};
 use crate::math::{Vec2, Vec3A};
 use crate::render::RayCounts;
 use crate::sampling::{PixelSampler, derive_seed};
@@ -219,7 +219,7 @@ where
     let bar = progress_bar(2 * height as u64, progress);
     let mut pixels = vec![PixelAccumulator::default(); width * height];
     let pilot = pilot_spp(settings);
-    let mut rays = add_samples(
+    let (mut rays, mut repairs) = add_samples(
         settings,
         settings.seed,
         &mut pixels,
@@ -244,7 +244,7 @@ where
     } else {
         (derive_seed(settings.seed, SECOND_PASS_PURPOSE), 0)
     };
-    rays += add_samples(
+    let (second_rays, second_repairs) = add_samples(
         settings,
         seed,
         &mut pixels,
@@ -252,6 +252,8 @@ where
         &bar,
         &radiance,
     );
+    rays += second_rays;
+    repairs += second_repairs;
     bar.finish_and_clear();
 
     let (pixels, variance) = pixels.iter().map(PixelAccumulator::finish).unzip();
@@ -263,13 +265,15 @@ where
             variance,
         },
         rays,
+        repairs,
         sample_counts: Some(counts.iter().map(|n| pilot + n).collect()),
     }
 }
 // ANCHOR_END: adaptive_render
 
 /// Adds the samples `indices(p)` of each pixel `p` to its accumulator,
-/// from samplers seeded by `seed`, rows in parallel.
+/// from samplers seeded by `seed`, rows in parallel; returns the rays they
+/// cast and the samples the film repaired.
 fn add_samples<F>(
     settings: &RenderSettings,
     seed: u64,
@@ -277,7 +281,7 @@ fn add_samples<F>(
     indices: impl Fn(usize) -> Range<u32> + Sync,
     bar: &indicatif::ProgressBar,
     radiance: &F,
-) -> RayCounts
+) -> (RayCounts, SampleRepairs)
 where
     F: Fn(Vec2, &mut PixelSampler, &mut RayCounts) -> Vec3A + Sync,
 {
@@ -287,6 +291,7 @@ where
         .enumerate()
         .map(|(y, row)| {
             let mut rays = RayCounts::default();
+            let mut repairs = SampleRepairs::default();
             // One sampler per row, told each pixel's count.
             let mut sampler = PixelSampler::with_overrides(
                 settings.sampler,
@@ -307,13 +312,13 @@ where
                 let corner = Vec2::new(x as f32, y as f32);
                 for index in indices {
                     let film = corner + sampler.start_sample(index);
-                    pixel.add(radiance(film, sampler, &mut rays));
+                    pixel.add(repairs.finite(radiance(film, sampler, &mut rays)));
                 }
             }
             bar.inc(1);
-            rays
+            (rays, repairs)
         })
-        .reduce(RayCounts::default, |a, b| a + b)
+        .reduce(Default::default, |a, b| (a.0 + b.0, a.1 + b.1))
 }
 
 #[cfg(test)]

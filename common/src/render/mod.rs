@@ -22,7 +22,7 @@ pub use settings::{
     check_lens_samples,
 };
 
-use crate::film::{Film, PixelAccumulator};
+use crate::film::{Film, PixelAccumulator, SampleRepairs};
 use crate::math::{Vec2, Vec3A};
 use crate::sampling::PixelSampler;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -35,6 +35,9 @@ pub struct Render {
     pub film: Film,
     /// Rays cast, by kind.
     pub rays: RayCounts,
+    /// Samples the film had to repair to keep every pixel finite (none in
+    /// any ordinary scene; see [`SampleRepairs`]).
+    pub repairs: SampleRepairs,
     /// Each pixel's number of samples, row-major, where they differ from
     /// pixel to pixel (`--adaptive-spp`); `None` when every pixel took spp.
     pub sample_counts: Option<Vec<u32>>,
@@ -63,10 +66,11 @@ where
     }
     let (width, height) = (settings.width, settings.height);
     let bar = progress_bar(height as u64, progress);
-    let rows: Vec<(Vec<(Vec3A, Vec3A)>, RayCounts)> = (0..height)
+    let rows: Vec<Row> = (0..height)
         .into_par_iter()
         .map(|y| {
             let mut rays = RayCounts::default();
+            let mut repairs = SampleRepairs::default();
             // One sampler per row: its buffers are reused for every pixel.
             let mut sampler = PixelSampler::with_overrides(
                 settings.sampler,
@@ -82,24 +86,30 @@ where
                     let corner = Vec2::new(x as f32, y as f32);
                     for index in 0..settings.spp {
                         let film = corner + sampler.start_sample(index);
-                        pixel.add(radiance(film, &mut sampler, &mut rays));
+                        pixel.add(repairs.finite(radiance(film, &mut sampler, &mut rays)));
                     }
                     pixel.finish()
                     // ANCHOR_END: pixel_samples
                 })
                 .collect();
             bar.inc(1);
-            (row, rays)
+            Row {
+                pixels: row,
+                rays,
+                repairs,
+            }
         })
         .collect();
     bar.finish_and_clear();
 
     let mut rays = RayCounts::default();
+    let mut repairs = SampleRepairs::default();
     let mut pixels = Vec::with_capacity((width * height) as usize);
     let mut variance = Vec::with_capacity((width * height) as usize);
-    for (row, row_rays) in rows {
-        rays += row_rays;
-        for (mean, var) in row {
+    for row in rows {
+        rays += row.rays;
+        repairs += row.repairs;
+        for (mean, var) in row.pixels {
             pixels.push(mean);
             variance.push(var);
         }
@@ -112,10 +122,21 @@ where
             variance,
         },
         rays,
+        repairs,
         sample_counts: None,
     }
 }
 // ANCHOR_END: render_loop
+
+/// One row of the image as its worker finished it.
+struct Row {
+    /// Each pixel's mean and the variance of that mean.
+    pixels: Vec<(Vec3A, Vec3A)>,
+    /// The rays the row cast.
+    rays: RayCounts,
+    /// The samples the film repaired.
+    repairs: SampleRepairs,
+}
 
 fn progress_bar(rows: u64, progress: Progress) -> ProgressBar {
     if progress == Progress::Quiet {

@@ -33,7 +33,10 @@ fn the_2005_estimator_split_at_a_sharp_lobe_gives_black_not_nan() {
         gloss_rays: GlossRays::Split { strata_per_axis: 2 },
         ..RoughReflection::default()
     };
-    let film = whitted::render_with(&tracer, &scene, &settings, Progress::Quiet).film;
+    let render = whitted::render_with(&tracer, &scene, &settings, Progress::Quiet);
+    // The film repairs a non-finite sample, so the samples are checked too.
+    assert!(render.repairs.none(), "{:?}", render.repairs);
+    let film = render.film;
     let not_finite = film.pixels.iter().filter(|p| !p.is_finite()).count();
     assert_eq!(
         not_finite,

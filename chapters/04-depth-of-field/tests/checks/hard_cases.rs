@@ -42,6 +42,8 @@ fn thin(radius: f32, focus: f32) -> Option<Lens> {
 }
 
 fn assert_finite(render: &Render, what: &str) {
+    // The film repairs a non-finite sample, so the samples are checked too.
+    assert!(render.repairs.none(), "{what}: {:?}", render.repairs);
     for pixel in &render.film.pixels {
         assert!(
             pixel.is_finite() && pixel.min_element() >= 0.0,

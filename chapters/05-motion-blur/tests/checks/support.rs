@@ -27,9 +27,14 @@ pub fn scene_file(name: &str) -> (Scene, String) {
     (scene, text)
 }
 
-/// `scene` rendered by `tracer` at `settings`.
+/// `scene` rendered by `tracer` at `settings`; fails if any sample needed
+/// the film's repair (no scene of these tests is too bright for `f32`, so
+/// a repaired sample would be the tracer's bug, which the repair hides
+/// from the pixels).
 pub fn render(tracer: &MotionBlur, scene: &Scene, settings: &RenderSettings) -> Film {
-    motion_blur::render_with(tracer, scene, settings, Progress::Quiet).film
+    let render = motion_blur::render_with(tracer, scene, settings, Progress::Quiet);
+    assert!(render.repairs.none(), "{:?}", render.repairs);
+    render.film
 }
 
 /// A sphere in linear motion.
