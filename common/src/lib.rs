@@ -16,6 +16,7 @@ pub mod light;
 pub mod material;
 pub mod math;
 pub mod optics;
+pub mod printable;
 pub mod ray;
 pub mod render;
 pub mod sampling;

@@ -22,6 +22,7 @@
 use clap::{Parser, ValueEnum};
 use common::image_io::{read_linear_image, write_linear_image};
 use common::math::Vec3A;
+use common::printable::{printable_lines, printable_path};
 use common::stats::{RELATIVE_EPSILON, false_colour_difference, image_metrics, z_test};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -164,8 +165,8 @@ fn run(args: &Args) -> Result<bool, String> {
     let size = Some((width, height));
     let (_, _, reference) = read(&args.reference, size)?;
     let metrics = image_metrics(&image, &reference);
-    println!("image            {}", args.image.display());
-    println!("reference        {}", args.reference.display());
+    println!("image            {}", printable_path(&args.image));
+    println!("reference        {}", printable_path(&args.reference));
     println!("RMSE             {:.6}", metrics.rmse);
     println!("relative mse     {:.6}", metrics.relative_mse);
     println!("mean rel. error  {:.6}", metrics.mean_relative_error);
@@ -226,7 +227,7 @@ fn run(args: &Args) -> Result<bool, String> {
             (None, View::Relative) => "the default, an error of 100%; --scale changes it",
             (None, _) => "this image's own largest; pass --scale to share one between images",
         };
-        println!("difference       {}", path.display());
+        println!("difference       {}", printable_path(path));
         println!("  colours        {range} ({fixed})");
     }
     let Some(threshold) = args.threshold else {
@@ -253,7 +254,7 @@ fn main() -> ExitCode {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::from(1),
         Err(message) => {
-            eprintln!("error: {message}");
+            eprintln!("error: {}", printable_lines(&message));
             ExitCode::from(2)
         }
     }

@@ -195,7 +195,9 @@ where
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("error: {message}");
+            // Whatever the message echoes (a path, a name), no control
+            // character reaches the terminal.
+            eprintln!("error: {}", crate::printable::printable_lines(&message));
             ExitCode::FAILURE
         }
     }

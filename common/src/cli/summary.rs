@@ -87,7 +87,7 @@ impl Summary<'_> {
             settings.spp,
             settings.sampler,
             rays.total() as f64 / seconds.max(1e-9) / 1e6,
-            self.output.display()
+            crate::printable::printable_path(self.output)
         )
     }
 }

@@ -1,6 +1,11 @@
 //! Errors in scene files, with the file, line and column they refer to
 //! (chapter 1).
+//!
+//! What the file says is echoed escaped ([`crate::printable`]): the line
+//! under a message may hold control characters, which a terminal would
+//! obey, and the caret counts the width of their escapes.
 
+use crate::printable::{printable, printable_lines, printable_path};
 use std::fmt;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
@@ -13,10 +18,11 @@ pub struct SceneError {
     /// 1-based line and column, when the error has a place in the file.
     pub location: Option<(usize, usize)>,
     /// The offending line of the file, shown under the message; a long line
-    /// is cut to a window around the column, the cuts marked with `...`.
+    /// is cut to a window around the column, the cuts marked with `...`,
+    /// and control characters are escaped (`\u{1b}`).
     pub source_line: Option<String>,
     /// 1-based position of the caret in `source_line`: the column, moved
-    /// when the start of the line was cut.
+    /// when the start of the line was cut or escapes widened it.
     pub caret: usize,
     /// What is wrong and what was expected.
     pub message: String,
@@ -29,9 +35,20 @@ const MAX_SNIPPET_CHARS: usize = 100;
 /// Characters kept before the column when a long line is cut.
 const SNIPPET_CHARS_BEFORE: usize = 60;
 
+/// The part of `line` shown for an error at the 1-based `column`, escaped,
+/// and the caret's position in it.
+fn snippet(line: &str, column: usize) -> (String, usize) {
+    let (text, caret) = window(line, column);
+    let before: String = text.chars().take(caret - 1).collect();
+    (
+        printable(&text).into_owned(),
+        printable(&before).chars().count() + 1,
+    )
+}
+
 /// The part of `line` shown for an error at the 1-based `column`, and the
 /// caret's position in it.
-fn snippet(line: &str, column: usize) -> (String, usize) {
+fn window(line: &str, column: usize) -> (String, usize) {
     let length = line.chars().count();
     if length <= MAX_SNIPPET_CHARS {
         return (line.to_string(), column);
@@ -93,11 +110,13 @@ impl SceneError {
 
 impl fmt::Display for SceneError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}", self.path.display())?;
+        // The message and the path are escaped here too, whoever built
+        // them.
+        write!(f, "{}", printable_path(&self.path))?;
         if let Some((line, column)) = self.location {
             write!(f, ":{line}:{column}")?;
         }
-        write!(f, ": {}", self.message)?;
+        write!(f, ": {}", printable_lines(&self.message))?;
         if let (Some(text), Some((line, _))) = (&self.source_line, self.location) {
             let gutter = line.to_string().len();
             let caret = self.caret;
@@ -126,6 +145,33 @@ mod tests {
             error.to_string(),
             "s.toml:2:6: bad\n  |\n2 | bb = [1, 2]\n  |      ^"
         );
+    }
+
+    #[test]
+    fn control_characters_are_shown_escaped_with_the_caret_on_its_column() {
+        let source = "[camera]\nx = \"\u{1b}]0;pwned\u{7}\u{1b}[2J\" \u{1b}\n";
+        let at = source.rfind('\u{1b}').unwrap();
+        let path = Path::new("s\u{1b}[2J.toml");
+        let error = SceneError::at(path, source, Some(at..at + 1), "bad \u{7}");
+        // Column 22 of the file, the last ESC, after three escapes.
+        assert_eq!(error.location, Some((2, 22)));
+        let shown = error.to_string();
+        assert!(
+            !shown.chars().any(|c| c.is_control() && c != '\n'),
+            "{shown:?}"
+        );
+        let expected = format!(
+            "s\\u{{1b}}[2J.toml:2:22: bad \\u{{7}}\n  |\n\
+             2 | x = \"\\u{{1b}}]0;pwned\\u{{7}}\\u{{1b}}[2J\" \\u{{1b}}\n  |{}^",
+            " ".repeat(36)
+        );
+        assert_eq!(shown, expected);
+        let text = error.source_line.as_deref().unwrap();
+        assert_eq!(&text[error.caret - 1..], "\\u{1b}");
+        // A tab is one column of the file and two of the excerpt.
+        let tabbed = SceneError::at(Path::new("s.toml"), "\tx = 1", Some(1..2), "bad");
+        assert_eq!((tabbed.location, tabbed.caret), (Some((1, 2)), 3));
+        assert_eq!(tabbed.source_line.as_deref(), Some("\\tx = 1"));
     }
 
     #[test]

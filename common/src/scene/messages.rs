@@ -7,8 +7,10 @@
 //! them, and check the text for what TOML forbids outright before the
 //! parser reports it as something else (a NUL byte as "invalid float").
 //! cargo's messages, which cap names and suggest the nearest ones, are the
-//! model.
+//! model. Every name echoed is escaped, since a quoted TOML key or string
+//! may spell a control character (`"\u001b[2J"`).
 
+use crate::printable::printable;
 use std::ops::Range;
 
 /// The most characters of a user's name echoed in a message.
@@ -18,23 +20,25 @@ const MAX_SUGGESTIONS: usize = 3;
 /// Up to this many defined names, all of them are listed.
 const MAX_LISTED: usize = 8;
 
-/// `name` in backquotes, cut to [`MAX_ECHOED_CHARS`] with an ellipsis.
+/// `name` in backquotes, cut to [`MAX_ECHOED_CHARS`] with an ellipsis and
+/// escaped ([`printable`]).
 pub fn quoted(name: &str) -> String {
     let count = name.chars().count();
     if count <= MAX_ECHOED_CHARS {
-        format!("`{name}`")
+        format!("`{}`", printable(name))
     } else {
         format!("`{}` ({count} characters)", shortened(name))
     }
 }
 
-/// `name`, cut to [`MAX_ECHOED_CHARS`] with an ellipsis.
+/// `name`, cut to [`MAX_ECHOED_CHARS`] with an ellipsis and escaped
+/// ([`printable`]): a quoted TOML key or string may hold any character.
 pub fn shortened(name: &str) -> String {
     if name.chars().count() <= MAX_ECHOED_CHARS {
-        name.to_string()
+        printable(name).into_owned()
     } else {
         let head: String = name.chars().take(MAX_ECHOED_CHARS).collect();
-        format!("{head}...")
+        format!("{}...", printable(&head))
     }
 }
 

@@ -177,6 +177,65 @@ const ROWS: &[Row] = &[
         stderr: &["SCENE:3:1: ", "`edge_u` is too short", "underflows f32"],
         ..DEFAULT
     },
+    // --- Control characters, raw in the file or spelled as TOML escapes
+    // in a key, a name or a path, are shown escaped, never sent to the
+    // terminal (which would rename its window and clear the screen here).
+    Row {
+        name: "raw_control_characters_in_the_file",
+        scene: Some(concat!(camera!(), "x = \"\u{1b}]0;pwned\u{7}\u{1b}[2J\"\n")),
+        stderr: &[
+            "SCENE:6:6: the control character U+001B",
+            "6 | x = \"\\u{1b}]0;pwned\\u{7}\\u{1b}[2J\"\n  |      ^",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "control_characters_in_a_key",
+        scene: Some(concat!(camera!(), "\"\\u001b]0;pwned\\u0007\" = 1\n")),
+        stderr: &["SCENE:6:1: unknown field `\\u{1b}]0;pwned\\u{7}`"],
+        ..DEFAULT
+    },
+    Row {
+        name: "control_characters_in_a_table_name",
+        scene: Some(concat!(
+            "[materials.\"\\u001b[2J\"]\nalbedo = 2\n",
+            camera!()
+        )),
+        stderr: &["SCENE:2:1: [materials.\\u{1b}[2J]: `albedo` is a reflectance"],
+        ..DEFAULT
+    },
+    Row {
+        name: "control_characters_in_a_material_name",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = 0.5\n\
+             [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"\\u001b[2J\"\n",
+            camera!()
+        )),
+        stderr: &["SCENE:3:1: ", "unknown material `\\u{1b}[2J`"],
+        ..DEFAULT
+    },
+    Row {
+        name: "control_characters_in_a_texture_path",
+        scene: Some(concat!(
+            "[textures.t]\nimage = { path = \"\\u001b[2J.png\" }\n",
+            camera!()
+        )),
+        stderr: &["SCENE:1:1: ", "cannot load texture DIR/\\u{1b}[2J.png"],
+        ..DEFAULT
+    },
+    Row {
+        name: "control_characters_in_the_scene_path",
+        scene: None,
+        args: &["DIR/\u{1b}]0;pwned\u{7}.toml", "-o", "DIR/out.png"],
+        stderr: &["DIR/\\u{1b}]0;pwned\\u{7}.toml: cannot read the scene file"],
+        ..DEFAULT
+    },
+    Row {
+        name: "control_characters_in_the_output_path",
+        args: &["SCENE", "-o", "DIR/\u{1b}[2J/out.png", "--quiet"],
+        stderr: &["the folder DIR/\\u{1b}[2J does not exist"],
+        ..DEFAULT
+    },
     // --- TOML syntax.
     Row {
         name: "malformed_toml",

@@ -222,6 +222,11 @@ pub fn check(row: &Row) -> Result<(), String> {
             problems.push(format!("stderr lacks {fragment:?}"));
         }
     }
+    // No control character reaches the terminal, whatever file, name or
+    // path a message echoes: each is shown escaped (`\u{1b}`).
+    if let Some(c) = stderr.chars().find(|&c| c.is_control() && c != '\n') {
+        problems.push(format!("stderr holds the raw control character {c:?}"));
+    }
     // Messages stay short however long the offending line is.
     if stderr.len() > 2_000 {
         problems.push(format!("stderr is {} bytes long", stderr.len()));

@@ -1,0 +1,83 @@
+//! Text from a scene file or the command line, made safe to print
+//! (chapter 1).
+//!
+//! Messages echo what the user wrote: a line of the scene, a name, a path.
+//! Printed raw, a control character in it is an instruction to the
+//! terminal: `ESC ] 0 ; title BEL` renames the window, `ESC [ 2 J` clears
+//! the screen, a carriage return writes over the message itself. The
+//! bidirectional overrides (U+202A to U+202E, U+2066 to U+2069) reorder
+//! what is shown without being seen ("Trojan Source", Boucher and Anderson
+//! 2021). So every message shows them escaped, as Rust writes them
+//! (`\u{1b}`, `\t`), and the caret under an excerpt counts the escapes'
+//! width ([`crate::scene::SceneError`]).
+
+use std::borrow::Cow;
+use std::fmt::Write;
+use std::path::Path;
+
+/// True for a character that is shown escaped: a control character (C0,
+/// DEL and C1, which includes the one-byte CSI U+009B) or an invisible
+/// bidirectional control.
+fn needs_escape(c: char) -> bool {
+    c.is_control()
+        || matches!(
+            c,
+            '\u{061c}' | '\u{200e}' | '\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}'
+        )
+}
+
+/// `text` with every control character (line feeds too) escaped: for a
+/// name, a value or a line of a file, which is one line of a message.
+pub fn printable(text: &str) -> Cow<'_, str> {
+    escape(text, false)
+}
+
+/// `text` with every control character escaped but the line feeds that
+/// separate a message's own lines.
+pub fn printable_lines(text: &str) -> Cow<'_, str> {
+    escape(text, true)
+}
+
+/// A path as [`printable`] text.
+pub fn printable_path(path: &Path) -> String {
+    printable(&path.display().to_string()).into_owned()
+}
+
+fn escape(text: &str, keep_line_feeds: bool) -> Cow<'_, str> {
+    let kept = |c: char| !needs_escape(c) || (keep_line_feeds && c == '\n');
+    if text.chars().all(kept) {
+        return Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(text.len() + 8);
+    for c in text.chars() {
+        match c {
+            _ if kept(c) => out.push(c),
+            '\t' => out.push_str("\\t"),
+            '\n' => out.push_str("\\n"),
+            '\r' => out.push_str("\\r"),
+            _ => {
+                let _ = write!(out, "\\u{{{:x}}}", c as u32);
+            }
+        }
+    }
+    Cow::Owned(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn control_characters_are_escaped_and_the_rest_kept() {
+        assert!(matches!(printable("été [[x]]"), Cow::Borrowed("été [[x]]")));
+        assert_eq!(
+            printable("x = \"\u{1b}]0;pwned\u{7}\u{1b}[2J\""),
+            "x = \"\\u{1b}]0;pwned\\u{7}\\u{1b}[2J\""
+        );
+        assert_eq!(printable("a\tb\r\nc"), "a\\tb\\r\\nc");
+        assert_eq!(printable_lines("a\nb\rc"), "a\nb\\rc");
+        // C1's CSI, DEL and a right-to-left override.
+        assert_eq!(printable("\u{9b}\u{7f}\u{202e}"), "\\u{9b}\\u{7f}\\u{202e}");
+        assert_eq!(printable_path(Path::new("s\u{1b}.toml")), "s\\u{1b}.toml");
+    }
+}
