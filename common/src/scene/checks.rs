@@ -105,8 +105,38 @@ pub fn direction(name: &str, vector: Vector) -> Check<Vec3A> {
     Ok(v)
 }
 
+/// Why a rectangle or triangle of `area` m² (a rectangle's area, or twice
+/// a triangle's, computed in `f64`) cannot be built, if it cannot. Its
+/// normal is the cross product of its edges, normalised, whose squared
+/// length is `area²`: that square must be a normal `f32`, so `area` lies
+/// in [2⁻⁶³, 2⁶⁴) ≈ [1.1 × 10⁻¹⁹, 1.8 × 10¹⁹) m², a square's sides or a
+/// right triangle's legs below 2³² ≈ 4.3 × 10⁹ m. `squared` is the square
+/// as the build computes it, in `f32`, which must be normal too.
+fn area_out_of_range(shape: &str, what: &str, area: f64, squared: f32) -> Option<String> {
+    let square = area * area;
+    let (largest, smallest) = (f64::from(f32::MAX), f64::from(f32::MIN_POSITIVE));
+    let too_large = square > largest || (squared.is_infinite() && area >= 1.0);
+    if too_large {
+        return Some(format!(
+            "the {shape} is too large: {what}, {area:.3e} m², squared is {square:.3e}, beyond \
+             {largest:.3e}, the largest 32-bit float (its normal is computed from that \
+             square); {what} must be below {:.3e} m²: make it smaller",
+            largest.sqrt()
+        ));
+    }
+    if square < smallest || !squared.is_normal() {
+        return Some(format!(
+            "the {shape} is too small: {what}, {area:.3e} m², squared is {square:.3e}, below \
+             {smallest:.3e}, the smallest normal 32-bit float (its normal is computed from \
+             that square); {what} must be at least {:.3e} m²: make it larger",
+            smallest.sqrt()
+        ));
+    }
+    None
+}
+
 /// Two perpendicular edges of a rectangle: their unit normal and the area,
-/// which with its inverse must be a normal `f32`.
+/// whose square must be a normal `f32` ([`area_out_of_range`]).
 pub fn rectangle_edges(edge_u: Vector, edge_v: Vector) -> Check<(Vec3A, Vec3A, Vec3A, f32)> {
     let (u, v) = (direction("edge_u", edge_u)?, direction("edge_v", edge_v)?);
     let (axis_u, axis_v) = (u.normalize(), v.normalize());
@@ -115,35 +145,32 @@ pub fn rectangle_edges(edge_u: Vector, edge_v: Vector) -> Check<(Vec3A, Vec3A, V
     }
     // From unit edges, so that tiny edges still give a unit normal.
     let normal = axis_u.cross(axis_v).normalize();
-    let area = u.length() * v.length();
-    let cross = u.cross(v).length_squared();
-    if !(area.is_normal() && (1.0 / area).is_normal() && cross.is_normal()) {
-        return Err(format!(
-            "its area {area:e} m² is out of f32's range (it and its square must be normal \
-             32-bit floats); make it larger or smaller"
-        ));
+    let wide = |v: Vec3A| glam::DVec3::from(v.to_array().map(f64::from));
+    let wide_area = wide(u).length() * wide(v).length();
+    let squared = u.cross(v).length_squared();
+    if let Some(message) = area_out_of_range("rectangle", "its area", wide_area, squared) {
+        return Err(message);
     }
-    Ok((u, v, normal, area))
+    Ok((u, v, normal, u.length() * v.length()))
 }
 
 /// The three vertices of a triangle that is not degenerate: the squared
-/// length of its edges' cross product must be a normal `f32`.
+/// length of its edges' cross product must be a normal `f32`
+/// ([`area_out_of_range`]).
 pub fn triangle(vertices: [Vector; 3]) -> Check<[Vec3A; 3]> {
     let [v0, v1, v2] = vertices.map(|v| point("vertices", v));
     let (v0, v1, v2) = (v0?, v1?, v2?);
-    let doubled_area = (v1 - v0).cross(v2 - v0).length_squared();
+    let squared = (v1 - v0).cross(v2 - v0).length_squared();
     // In f64, so that a tiny triangle is not mistaken for a degenerate one.
     let wide = |v: Vec3A| glam::DVec3::from(v.to_array().map(f64::from));
-    if (wide(v1) - wide(v0)).cross(wide(v2) - wide(v0)) == glam::DVec3::ZERO {
+    let cross = (wide(v1) - wide(v0)).cross(wide(v2) - wide(v0));
+    if cross == glam::DVec3::ZERO {
         return Err("the `vertices` of a triangle must not be collinear".into());
     }
-    if !doubled_area.is_normal() {
-        return Err(format!(
-            "the triangle is too small: the square of twice its area, {doubled_area:e}, \
-             underflows f32, so its normal cannot be computed"
-        ));
+    match area_out_of_range("triangle", "twice its area", cross.length(), squared) {
+        Some(message) => Err(message),
+        None => Ok([v0, v1, v2]),
     }
-    Ok([v0, v1, v2])
 }
 
 /// A non-negative colour, black if absent.
@@ -255,5 +282,66 @@ mod tests {
         assert!(ior(5e-20).is_err());
         assert!(frequency(Some(1e37)).is_err());
         assert_eq!(frequency(None), Ok(1.0));
+    }
+
+    /// The size limits the appendix's table states: a square's sides, and a
+    /// right triangle's legs, below 2³² ≈ 4.3e9 m; a rectangle's area, and
+    /// twice a triangle's, at least 2⁻⁶³ ≈ 1.1e-19 m², and so is each of a
+    /// rectangle's edges.
+    #[test]
+    fn size_limits_are_the_documented_ones() {
+        let rectangle =
+            |a: f32, b: f32| rectangle_edges(Vector([a, 0.0, 0.0]), Vector([0.0, b, 0.0]));
+        let triangle_of =
+            |a: f32, b: f32| triangle([[0.0; 3], [a, 0.0, 0.0], [0.0, b, 0.0]].map(Vector));
+        assert!(rectangle(4.29e9, 4.29e9).is_ok());
+        assert!(triangle_of(4.29e9, 4.29e9).is_ok());
+        assert!(rectangle(1.1e-19, 1.0).is_ok() && triangle_of(1.1e-19, 1.0).is_ok());
+        for side in [2f32.powi(32), 4.3e9] {
+            let large = rectangle(side, side).unwrap_err();
+            assert!(large.contains("the rectangle is too large"), "{large}");
+            assert!(triangle_of(side, side).unwrap_err().contains("too large"));
+        }
+        // Each edge's own square must be normal too: `direction`'s check.
+        assert!(
+            rectangle(1e-19, 1.0)
+                .unwrap_err()
+                .contains("`edge_u` is too short")
+        );
+        let small = rectangle(1e-10, 1e-10).unwrap_err();
+        assert!(small.contains("the rectangle is too small"), "{small}");
+        assert!(triangle_of(1e-10, 1e-10).unwrap_err().contains("too small"));
+    }
+
+    /// A shape too large says so, with the value that overflows, not that
+    /// it underflows or that a value that fits does not.
+    #[test]
+    fn a_shape_too_large_names_the_square_that_overflows() {
+        let rectangle = rectangle_edges(Vector([1e10, 0.0, 0.0]), Vector([0.0, 1e10, 0.0]));
+        let message = rectangle.unwrap_err();
+        assert!(
+            message.starts_with(
+                "the rectangle is too large: its area, 1.000e20 m², squared is 1.000e40"
+            ) && message.contains("below 1.845e19 m²: make it smaller"),
+            "{message}"
+        );
+        let triangle = triangle([[0.0; 3], [1e10, 0.0, 0.0], [0.0, 1e10, 0.0]].map(Vector));
+        let message = triangle.unwrap_err();
+        assert!(
+            message.starts_with(
+                "the triangle is too large: twice its area, 1.000e20 m², squared is 1.000e40"
+            ) && message.contains("make it smaller")
+                && !message.contains("inf")
+                && !message.contains("underflow"),
+            "{message}"
+        );
+        let tiny = rectangle_edges(Vector([1e-15, 0.0, 0.0]), Vector([0.0, 1e-15, 0.0]));
+        let message = tiny.unwrap_err();
+        assert!(
+            message.starts_with(
+                "the rectangle is too small: its area, 1.000e-30 m², squared is 1.000e-60"
+            ) && message.contains("at least 1.084e-19 m²: make it larger"),
+            "{message}"
+        );
     }
 }

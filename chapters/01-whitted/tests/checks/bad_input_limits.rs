@@ -52,6 +52,26 @@ fn overflow_rows() -> Vec<Row> {
                 "`radius` = 1e-25 is too small: its square underflows",
             ],
         ),
+        // Within the coordinates' bounds, but the square of the area
+        // (the normal's squared length) overflows: too large, not small.
+        row(
+            "large_triangle",
+            "[[triangles]]\nvertices = [[0, 0, 0], [1e10, 0, 0], [0, 1e10, 0]]\nmaterial = \"m\"\n",
+            &[
+                "SCENE:3:1: ",
+                "the triangle is too large: twice its area, 1.000e20 m², squared is 1.000e40",
+                "make it smaller",
+            ],
+        ),
+        row(
+            "large_rectangle",
+            "[[rectangles]]\ncorner = [0, 0, 0]\nedge_u = [1e10, 0, 0]\nedge_v = [0, 1e10, 0]\nmaterial = \"m\"\n",
+            &[
+                "SCENE:3:1: ",
+                "the rectangle is too large: its area, 1.000e20 m², squared is 1.000e40",
+                "must be below 1.845e19 m²: make it smaller",
+            ],
+        ),
         row(
             "tiny_triangle",
             "[[triangles]]\nvertices = [[0, 0, 0], [1e-20, 0, 0], [0, 1e-20, 0]]\nmaterial = \"m\"\n",
