@@ -85,15 +85,24 @@ fn camera(description: &CameraDescription) -> Check<CameraPose> {
              lose the pixels' directions to f32 rounding"
         ));
     }
+    // Both checks are on the 32-bit floats the numbers were read into:
+    // points written apart may round to one float, or to two whose
+    // difference f32 cannot normalise.
     let forward = look_at - eye;
     if forward == Vec3A::ZERO {
-        return Err("`eye` and `look_at` must differ".into());
+        return Err(format!(
+            "`eye` and `look_at` must differ, but as 32-bit floats, which scene numbers are, \
+             both are {:?} (numbers closer than about one part in 10⁷ round to the same \
+             float): move `look_at` further from `eye`",
+            eye.to_array()
+        ));
     }
     if !forward.length_squared().is_normal() {
         // The view direction would normalise to NaN and so would every ray.
         return Err(format!(
-            "`eye` and `look_at` are too close: they are {:e} m apart, too little for f32 \
-             to compute the direction between them",
+            "`eye` and `look_at` are too close: as 32-bit floats they are {:e} m apart, too \
+             little for f32 to compute the direction between them: move `look_at` further \
+             from `eye`",
             forward.abs().max_element()
         ));
     }

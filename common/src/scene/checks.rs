@@ -165,7 +165,11 @@ pub fn triangle(vertices: [Vector; 3]) -> Check<[Vec3A; 3]> {
     let wide = |v: Vec3A| glam::DVec3::from(v.to_array().map(f64::from));
     let cross = (wide(v1) - wide(v0)).cross(wide(v2) - wide(v0));
     if cross == glam::DVec3::ZERO {
-        return Err("the `vertices` of a triangle must not be collinear".into());
+        return Err(
+            "the `vertices` of a triangle must not be collinear (as 32-bit floats, which scene \
+             numbers are)"
+                .into(),
+        );
     }
     match area_out_of_range("triangle", "twice its area", cross.length(), squared) {
         Some(message) => Err(message),

@@ -124,7 +124,22 @@ fn overflow_rows() -> Vec<Row> {
         Row {
             name: "eye_and_look_at_too_close",
             scene: Some("[camera]\neye = [0, 1, 0]\nlook_at = [0, 1, 1e-30]\nfov = 40\n"),
-            stderr: &["`eye` and `look_at` are too close: they are 1e-30 m apart"],
+            stderr: &[
+                "`eye` and `look_at` are too close: as 32-bit floats they are 1e-30 m apart",
+                "move `look_at` further from `eye`",
+            ],
+            ..DEFAULT
+        },
+        // Different as written, the same point once rounded to f32.
+        Row {
+            name: "eye_and_look_at_round_to_one_point",
+            scene: Some("[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, -4.9999999]\nfov = 40\n"),
+            stderr: &[
+                "SCENE:2:1: ",
+                "`eye` and `look_at` must differ, but as 32-bit floats",
+                "both are [0.0, 1.0, -5.0]",
+                "move `look_at` further from `eye`",
+            ],
             ..DEFAULT
         },
     ]
