@@ -5,17 +5,23 @@
 //! book's appendix "Scene format and units" documents each field, and
 //! [`super::build`] checks the values and turns them into a [`super::Scene`].
 //! Tables are wrapped in [`Spanned`] so that errors can say where they are.
+//! Each type says what it expects in the scene format's words (`expecting`,
+//! `choice`), so that no message names a Rust type ("expected struct
+//! CheckerFields").
 
 pub use super::values::{Color, Interval, Vector};
 
-use super::values::{optional_real, real, three_vertices};
+use super::values::{choice, optional_real, real, three_vertices};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use toml::Spanned;
 
 /// A whole scene file.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a scene: a TOML file of tables such as `[camera]`"
+)]
 pub struct SceneFile {
     /// Radiance of rays that leave the scene, in W/(m² sr); default black.
     #[serde(default)]
@@ -53,7 +59,10 @@ pub struct SceneFile {
 
 /// `[render]`: image size and sampling defaults.
 #[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a table of render settings, `[render]`"
+)]
 pub struct RenderDescription {
     /// Image width in pixels.
     pub width: Option<u32>,
@@ -63,6 +72,7 @@ pub struct RenderDescription {
     pub spp: Option<u32>,
     /// How the samples are placed: `independent`, `stratified` (default),
     /// `fixed_pattern` or `sobol`.
+    #[serde(default, deserialize_with = "choice")]
     pub sampler: Option<crate::sampling::SamplerKind>,
     /// Maximum number of reflection and refraction bounces.
     pub max_depth: Option<u32>,
@@ -73,12 +83,15 @@ pub struct RenderDescription {
     /// chapter 2 on.
     pub adaptive_spp: Option<bool>,
     /// Chapter 2: `area`, `solid_angle` or `adaptive` (default).
+    #[serde(default, deserialize_with = "choice")]
     pub light_sampling: Option<crate::light::LightSampling>,
     /// Chapter 2: shadow rays per visible point and light, a perfect square.
     pub shadow_rays: Option<u32>,
     /// Chapter 2: `random_jitter` (default) or `constant_jitter`.
+    #[serde(default, deserialize_with = "choice")]
     pub shadow_jitter: Option<crate::sampling::ShadowJitter>,
     /// Chapter 3: `seed`, `uniform` or `importance` (default).
+    #[serde(default, deserialize_with = "choice")]
     pub gloss_estimator: Option<crate::material::GlossEstimator>,
     /// Chapter 3: lobe rays per rough hit, a perfect square; default one
     /// per camera sample.
@@ -86,17 +99,22 @@ pub struct RenderDescription {
     /// Chapter 5: distinct instants per pixel, from 1 to `spp`.
     pub time_samples: Option<u32>,
     /// Chapter 5: `decorrelated` (default) or `shared_pattern`.
+    #[serde(default, deserialize_with = "choice")]
     pub time_scheme: Option<crate::render::TimeScheme>,
     /// Chapter 4: lens positions per pixel in a fixed pattern, a perfect
     /// square dividing `spp`; absent for lens points from the sampler.
     pub lens_samples: Option<u32>,
     /// Chapter 4: the sampler kind of the lens points, if not `sampler`.
+    #[serde(default, deserialize_with = "choice")]
     pub lens_sampler: Option<crate::sampling::SamplerKind>,
 }
 
 /// `[camera]`: a pinhole camera.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a table of the camera's fields, `[camera]`"
+)]
 pub struct CameraDescription {
     /// Centre of projection.
     pub eye: Vector,
@@ -122,6 +140,7 @@ pub struct CameraDescription {
     #[serde(default, deserialize_with = "optional_real")]
     pub focus_distance: Option<f32>,
     /// Chapter 4: the aperture's shape, `disk` (default) or `square`.
+    #[serde(default, deserialize_with = "choice")]
     pub aperture: Option<crate::camera::ApertureShape>,
     /// Chapter 4: the 2005 project's screen-space lens instead of a thin one.
     pub screen_lens: Option<ScreenLensDescription>,
@@ -130,7 +149,10 @@ pub struct CameraDescription {
 /// `screen_lens = { size = .., focal_distance = .. }` in `[camera]`
 /// (chapter 4): the 2005 project's lens.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a table `screen_lens = { size = .., focal_distance = .. }`"
+)]
 pub struct ScreenLensDescription {
     /// The lens's side in pixels of the image plane.
     #[serde(deserialize_with = "real")]
@@ -143,7 +165,10 @@ pub struct ScreenLensDescription {
 
 /// `[materials.NAME]`: every lobe is off unless named.
 #[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a table of a material's fields, `[materials.NAME]`"
+)]
 pub struct MaterialDescription {
     /// Diffuse albedo in [0, 1].
     pub albedo: Option<Color>,
@@ -160,9 +185,11 @@ pub struct MaterialDescription {
     pub transmission: Option<Color>,
     /// Roughness exponent of the mirror ray (chapter 3); absent or `inf`
     /// for a perfect mirror.
+    #[serde(default, deserialize_with = "optional_real")]
     pub mirror_exponent: Option<f32>,
     /// Roughness exponent of the refracted ray (chapter 3); absent or `inf`
     /// for a perfect refraction.
+    #[serde(default, deserialize_with = "optional_real")]
     pub transmission_exponent: Option<f32>,
     /// Index of refraction inside the surface.
     #[serde(default, deserialize_with = "optional_real")]
@@ -200,14 +227,20 @@ pub enum TextureDescription {
 /// two ("wanted exactly 1 element, more than 1 element") say nothing of
 /// textures.
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a table of one texture, `[textures.NAME]`"
+)]
 struct TextureKinds {
     checker: Option<CheckerFields>,
     image: Option<ImageFields>,
 }
 
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a table `checker = { even = .., odd = .. }`"
+)]
 struct CheckerFields {
     even: Color,
     odd: Color,
@@ -216,7 +249,7 @@ struct CheckerFields {
 }
 
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "a table `image = { path = \"..\" }`")]
 struct ImageFields {
     path: String,
     #[serde(default, deserialize_with = "optional_real")]
@@ -253,7 +286,10 @@ impl TryFrom<TextureKinds> for TextureDescription {
 
 /// `[[spheres]]`
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a table of a sphere's fields, under `[[spheres]]`"
+)]
 pub struct SphereDescription {
     /// Centre.
     pub center: Vector,
@@ -269,7 +305,10 @@ pub struct SphereDescription {
 
 /// `[[planes]]`
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a table of a plane's fields, under `[[planes]]`"
+)]
 pub struct PlaneDescription {
     /// A point on the plane (origin of its texture coordinates).
     pub point: Vector,
@@ -284,7 +323,10 @@ pub struct PlaneDescription {
 
 /// `[[rectangles]]`
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a table of a rectangle's fields, under `[[rectangles]]`"
+)]
 pub struct RectangleDescription {
     /// The corner at u = v = 0.
     pub corner: Vector,
@@ -301,7 +343,10 @@ pub struct RectangleDescription {
 
 /// `[[triangles]]`
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a table of a triangle's fields, under `[[triangles]]`"
+)]
 pub struct TriangleDescription {
     /// The three vertices.
     #[serde(deserialize_with = "three_vertices")]
@@ -315,7 +360,10 @@ pub struct TriangleDescription {
 
 /// `[[point_lights]]`
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a table of a point light's fields, under `[[point_lights]]`"
+)]
 pub struct PointLightDescription {
     /// Position.
     pub position: Vector,
@@ -326,7 +374,10 @@ pub struct PointLightDescription {
 /// `[[rectangle_lights]]` (chapter 2): a one-sided emitter shining towards
 /// `edge_u × edge_v`, given by exactly one of `radiance` and `intensity`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a table of a rectangle light's fields, under `[[rectangle_lights]]`"
+)]
 pub struct RectangleLightDescription {
     /// The corner at u = v = 0.
     pub corner: Vector,

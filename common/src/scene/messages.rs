@@ -145,9 +145,29 @@ pub fn rewrite(message: &str, source: &str, span: Option<Range<usize>>) -> Strin
         ("u32", "a whole number from 0 to 4294967295"),
         ("u64", "a whole number from 0 to 18446744073709551615"),
         ("i128", "a whole number"),
+        ("a sequence", "an array"),
+        ("a map", "a table"),
+        ("a boolean", "`true` or `false`"),
     ] {
         if let Some(head) = message.strip_suffix(&format!("expected {serde_type}")) {
             message = format!("{head}expected {spelled}");
+        }
+    }
+    // What was found, in TOML's words rather than serde's: a whole number
+    // beyond i64 is reported "as i128", a table as a map.
+    if let Some((head, tail)) = message.split_once("` as i128") {
+        message = format!(
+            "{}`{tail}",
+            head.replacen("invalid type:", "invalid value:", 1)
+        );
+    }
+    for (serde_word, toml_word) in [
+        ("invalid type: map", "invalid type: table"),
+        ("invalid type: sequence", "invalid type: array"),
+        ("invalid type: floating point", "invalid type: number"),
+    ] {
+        if let Some(tail) = message.strip_prefix(serde_word) {
+            message = format!("{toml_word}{tail}");
         }
     }
     if message == "duplicate key" {

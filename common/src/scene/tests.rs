@@ -203,3 +203,114 @@ fn chapter_3_choices_are_read_from_render_and_checked_there() {
     let error = error_in(&format!("{CAMERA}[render]\ngloss_estimator = \"cosine\"\n"));
     assert!(error.message.contains("importance"), "{error}");
 }
+
+/// The fields of the table that `context` opens, as the message for an
+/// unknown field lists them.
+fn fields_of(context: &str, base: &str) -> Vec<String> {
+    let error = error_in(&format!("{context}\n{base}\nzzz_unknown = 1\n"));
+    let (_, expected) = error
+        .message
+        .split_once("expected ")
+        .unwrap_or_else(|| panic!("{error}"));
+    expected
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .map(str::to_string)
+        .collect()
+}
+
+#[test]
+fn no_message_about_a_value_of_the_wrong_type_names_a_rust_type() {
+    // Every table of the format, with the fields it needs; its fields are
+    // found from the file itself, so that a new field is tried too.
+    let contexts = [
+        ("[camera]", "eye = [0, 0, 0]\nlook_at = [0, 0, 1]\nfov = 40"),
+        ("[render]", ""),
+        ("[camera.screen_lens]", "size = 1\nfocal_distance = 2"),
+        ("[materials.m]", ""),
+        ("[textures.t]", ""),
+        ("[textures.t.checker]", "even = 1\nodd = 0"),
+        ("[textures.t.image]", "path = \"t.png\""),
+        ("[[spheres]]", ""),
+        ("[[planes]]", ""),
+        ("[[rectangles]]", ""),
+        ("[[triangles]]", ""),
+        ("[[point_lights]]", ""),
+        ("[[rectangle_lights]]", ""),
+    ];
+    let wrong = [
+        "5",
+        "1.5",
+        "true",
+        "\"x\"",
+        "[1]",
+        "{ a = 1 }",
+        "1979-05-27",
+        "99999999999999999999",
+    ];
+    let leaks = [
+        "struct",
+        "enum",
+        "variant",
+        "wanted",
+        "i128",
+        "i64",
+        "u128",
+        "u64",
+        "u32",
+        "f32",
+        "f64",
+        "sequence",
+        "map",
+        "floating point",
+        "Description",
+        "Fields",
+        "Kinds",
+    ];
+    let mut tried = 0;
+    let mut check = |source: String| {
+        if let Err(error) = Scene::parse(&source, Path::new("s.toml")) {
+            tried += 1;
+            for leak in leaks {
+                assert!(
+                    !error.message.contains(leak),
+                    "{leak:?} in {error}\n{source}"
+                );
+            }
+        }
+    };
+    for (context, base) in contexts {
+        // The camera first, unless it is the table under test.
+        let camera = if context.starts_with("[camera") {
+            ""
+        } else {
+            CAMERA
+        };
+        let base = if context == "[camera.screen_lens]" {
+            format!("{base}\n")
+        } else {
+            base.to_string()
+        };
+        for field in fields_of(&format!("{camera}{context}"), &base) {
+            let others: Vec<&str> = base
+                .lines()
+                .filter(|line| !line.starts_with(&format!("{field} =")))
+                .collect();
+            for value in wrong {
+                check(format!(
+                    "{camera}{context}\n{}\n{field} = {value}\n",
+                    others.join("\n")
+                ));
+            }
+        }
+    }
+    // The top-level keys.
+    for field in fields_of("", CAMERA) {
+        for value in wrong {
+            let camera = if field == "camera" { "" } else { CAMERA };
+            check(format!("{field} = {value}\n{camera}"));
+        }
+    }
+    assert!(tried > 500, "only {tried} scenes were refused");
+}

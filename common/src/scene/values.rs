@@ -69,6 +69,47 @@ pub fn optional_real<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Optio
     real(deserializer).map(Some)
 }
 
+/// The names of an enumeration, as a message lists them: "`a` or `b`",
+/// "one of `a`, `b`, `c`".
+fn names<T: clap::ValueEnum>() -> String {
+    let names: Vec<String> = T::value_variants()
+        .iter()
+        .filter_map(|variant| variant.to_possible_value())
+        .map(|value| format!("`{}`", value.get_name()))
+        .collect();
+    match &names[..] {
+        [first, second] => format!("{first} or {second}"),
+        _ => format!("one of {}", names.join(", ")),
+    }
+}
+
+/// Reads one of an enumeration's names (`sampler = "sobol"`), the same
+/// names the command line takes; use with `#[serde(default)]`. serde's
+/// own enum reading says "unknown variant" of a misspelt name and, through
+/// toml, only "wanted string or table" of a number.
+pub fn choice<'de, D, T>(deserializer: D) -> Result<Option<T>, D::Error>
+where
+    D: Deserializer<'de>,
+    T: clap::ValueEnum,
+{
+    struct ChoiceVisitor<T>(PhantomData<T>);
+    impl<T: clap::ValueEnum> Visitor<'_> for ChoiceVisitor<T> {
+        type Value = T;
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            write!(f, "{}, in double quotes", names::<T>())
+        }
+        fn visit_str<E: de::Error>(self, v: &str) -> Result<T, E> {
+            T::from_str(v, false).map_err(|_| {
+                // (The message's rewriting caps and escapes the name.)
+                E::custom(format!("unknown value `{v}`, expected {}", names::<T>()))
+            })
+        }
+    }
+    deserializer
+        .deserialize_any(ChoiceVisitor(PhantomData))
+        .map(Some)
+}
+
 /// A point or direction, written `[x, y, z]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Vector(pub [f32; 3]);

@@ -349,10 +349,42 @@ const ROWS: &[Row] = &[
         ],
         ..DEFAULT
     },
+    // Values of the wrong type say what was expected in the format's
+    // words, never a Rust type's (`expected struct CheckerFields`).
+    Row {
+        name: "checker_not_a_table",
+        scene: Some(concat!("[textures.t]\nchecker = 5\n", camera!())),
+        stderr: &[
+            "SCENE:2:11: ",
+            "invalid type: integer `5`, expected a table `checker = { even = .., odd = .. }`",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "seed_beyond_u64",
+        scene: Some(concat!(
+            "[render]\nseed = 99999999999999999999\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:2:8: ",
+            "invalid value: integer `99999999999999999999`, expected a whole number from 0 to 18446744073709551615",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "sampler_not_a_name",
+        scene: Some(concat!("[render]\nsampler = 5\n", camera!())),
+        stderr: &[
+            "SCENE:2:11: ",
+            "expected one of `independent`, `stratified`, `fixed_pattern`, `sobol`, in double quotes",
+        ],
+        ..DEFAULT
+    },
     Row {
         name: "array_instead_of_table",
         scene: Some(concat!("[spheres]\ncenter = [0, 1, 0]\n", camera!())),
-        stderr: &["SCENE:1:1: ", "invalid type: map, expected a sequence"],
+        stderr: &["SCENE:1:1: ", "invalid type: table, expected an array"],
         ..DEFAULT
     },
     Row {
@@ -630,7 +662,7 @@ const ROWS: &[Row] = &[
         scene: Some(concat!(camera!(), "aperture = \"hexagon\"\n")),
         stderr: &[
             "SCENE:6:12: ",
-            "unknown variant `hexagon`, expected `disk` or `square`",
+            "unknown value `hexagon`, expected `disk` or `square`",
         ],
         ..DEFAULT
     },
@@ -699,7 +731,7 @@ const ROWS: &[Row] = &[
         scene: Some(concat!("[render]\nadaptive_spp = 3\n", camera!())),
         stderr: &[
             "SCENE:2:16: ",
-            "invalid type: integer `3`, expected a boolean",
+            "invalid type: integer `3`, expected `true` or `false`",
         ],
         ..DEFAULT
     },
@@ -719,7 +751,7 @@ const ROWS: &[Row] = &[
     Row {
         name: "lens_sampler_unknown",
         scene: Some(concat!("[render]\nlens_sampler = \"halton\"\n", camera!())),
-        stderr: &["SCENE:2:16: ", "unknown variant `halton`"],
+        stderr: &["SCENE:2:16: ", "unknown value `halton`"],
         ..DEFAULT
     },
     // --- Motion (chapter 5): checked in every chapter.
@@ -823,7 +855,7 @@ const ROWS: &[Row] = &[
         scene: Some(concat!("[render]\ntime_scheme = \"random\"\n", camera!())),
         stderr: &[
             "SCENE:2:",
-            "unknown variant `random`, expected `decorrelated` or `shared_pattern`",
+            "unknown value `random`, expected `decorrelated` or `shared_pattern`",
         ],
         ..DEFAULT
     },
@@ -1058,7 +1090,7 @@ const ROWS: &[Row] = &[
         )),
         stderr: &[
             "SCENE:2:19: ",
-            "unknown variant `cosine`",
+            "unknown value `cosine`",
             "`seed`, `uniform`, `importance`",
         ],
         ..DEFAULT
