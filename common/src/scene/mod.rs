@@ -13,6 +13,7 @@ mod checks;
 pub mod description;
 mod error;
 mod features;
+mod layout;
 mod locate;
 mod messages;
 pub mod motion;
@@ -211,6 +212,11 @@ impl Scene {
             ));
         }
         let file: description::SceneFile = toml::from_str(source).map_err(|e| {
+            // A table written as an array of tables (or the reverse) is
+            // named as such; serde's message would be about a field.
+            if let Some((span, message)) = layout::misplaced_table(source) {
+                return SceneError::at(path, source, Some(span), message);
+            }
             let message = messages::rewrite(e.message().trim_end(), source, e.span());
             SceneError::at(path, source, e.span(), message)
         })?;

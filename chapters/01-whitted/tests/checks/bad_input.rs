@@ -355,8 +355,9 @@ const ROWS: &[Row] = &[
         name: "checker_not_a_table",
         scene: Some(concat!("[textures.t]\nchecker = 5\n", camera!())),
         stderr: &[
-            "SCENE:2:11: ",
-            "invalid type: integer `5`, expected a table `checker = { even = .., odd = .. }`",
+            "SCENE:2:1: ",
+            "`textures.t.checker` must be a table, written `[textures.t.checker]` or \
+             `{ key = value, .. }`, not an integer",
         ],
         ..DEFAULT
     },
@@ -384,7 +385,19 @@ const ROWS: &[Row] = &[
     Row {
         name: "array_instead_of_table",
         scene: Some(concat!("[spheres]\ncenter = [0, 1, 0]\n", camera!())),
-        stderr: &["SCENE:1:1: ", "invalid type: table, expected an array"],
+        stderr: &[
+            "SCENE:1:2: ",
+            "`spheres` is an array of tables: write each one under its own `[[spheres]]` header",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "table_written_as_an_array_of_tables",
+        scene: Some("[[camera]]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = 40\n"),
+        stderr: &[
+            "SCENE:1:3: ",
+            "`camera` must be a table, written `[camera]`, not an array of tables (`[[camera]]`)",
+        ],
         ..DEFAULT
     },
     Row {
