@@ -177,7 +177,7 @@ fn mutate(rng: &mut Pcg32, bytes: &mut Vec<u8>) {
 
 /// What went wrong with one mutant, if anything.
 fn check(bytes: &[u8], path: &Path) -> Result<bool, String> {
-    let text = match read_bounded(bytes, MAX_SCENE_FILE_BYTES) {
+    let text = match read_bounded(bytes, MAX_SCENE_FILE_BYTES, path) {
         Ok(text) => text,
         // Not UTF-8: refused, as it must be.
         Err(_) => return Ok(false),

@@ -108,6 +108,39 @@ impl SceneError {
     }
 }
 
+impl SceneError {
+    /// The error for `bytes` that are not UTF-8, at the line and column of
+    /// the first invalid byte. The excerpt of its line shows each invalid
+    /// sequence as U+FFFD, and control characters escaped as every excerpt
+    /// does: never the raw bytes.
+    pub fn not_utf8(path: &Path, bytes: &[u8], error: std::str::Utf8Error) -> Self {
+        let mut valid = error.valid_up_to();
+        // The parser drops a byte-order mark; so do the columns here.
+        let bytes = match bytes.strip_prefix(b"\xef\xbb\xbf") {
+            Some(rest) if valid >= 3 => {
+                valid -= 3;
+                rest
+            }
+            _ => bytes,
+        };
+        // Everything before `valid` is UTF-8, as the error says.
+        let before = std::str::from_utf8(&bytes[..valid]).unwrap_or_default();
+        let line_end = bytes[valid..]
+            .iter()
+            .position(|&b| b == b'\n')
+            .map_or(bytes.len(), |i| valid + i);
+        let mut shown = before.to_string();
+        let offset = shown.len();
+        shown.push_str(&String::from_utf8_lossy(&bytes[valid..line_end]));
+        let message = format!(
+            "cannot read the scene file: it is not UTF-8 text (the byte 0x{:02X} here is not \
+             valid UTF-8; save the file as UTF-8)",
+            bytes[valid]
+        );
+        Self::at(path, &shown, Some(offset..offset + 1), message)
+    }
+}
+
 impl fmt::Display for SceneError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         // The message and the path are escaped here too, whoever built
@@ -172,6 +205,38 @@ mod tests {
         let tabbed = SceneError::at(Path::new("s.toml"), "\tx = 1", Some(1..2), "bad");
         assert_eq!((tabbed.location, tabbed.caret), (Some((1, 2)), 3));
         assert_eq!(tabbed.source_line.as_deref(), Some("\\tx = 1"));
+    }
+
+    #[test]
+    fn text_that_is_not_utf8_is_located_and_never_echoed_raw() {
+        let not_utf8 = |bytes: &[u8]| {
+            let error = std::str::from_utf8(bytes).unwrap_err();
+            SceneError::not_utf8(Path::new("latin1.toml"), bytes, error)
+        };
+        // Latin-1 "café" on line 4, after an escape sequence.
+        let error = not_utf8(
+            b"[camera]\neye = [0, 0, 0]\nlook_at = [0, 0, 1]\n# \x1b[2Jcaf\xe9 au lait\nfov = 40\n",
+        );
+        // `# `, the escape, `[2Jcaf`: the 0xE9 is the 10th character, and
+        // the 15th of the excerpt, where the escape is `\u{1b}`.
+        assert_eq!(error.location, Some((4, 10)));
+        assert_eq!(error.caret, 15);
+        let text = error.to_string();
+        assert!(
+            text.starts_with("latin1.toml:4:10: cannot read the scene file: it is not UTF-8 text"),
+            "{text}"
+        );
+        assert!(text.contains("0xE9"), "{text}");
+        assert!(
+            text.contains("4 | # \\u{1b}[2Jcaf\u{fffd} au lait\n"),
+            "{text}"
+        );
+        assert!(!text.contains('\x1b'), "{text}");
+        // A bad byte at the very end, at the very start, and after a
+        // byte-order mark, which the parser drops and so the columns too.
+        assert_eq!(not_utf8(b"a = 1\n\xff").location, Some((2, 1)));
+        assert_eq!(not_utf8(b"\xc3(").location, Some((1, 1)));
+        assert_eq!(not_utf8(b"\xef\xbb\xbfab\xff").location, Some((1, 3)));
     }
 
     #[test]

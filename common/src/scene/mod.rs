@@ -183,8 +183,7 @@ impl Scene {
         let file = std::fs::File::open(path).map_err(|e| {
             SceneError::whole_file(path, format!("cannot read the scene file: {e}"))
         })?;
-        let source = read_bounded(file, MAX_SCENE_FILE_BYTES)
-            .map_err(|message| SceneError::whole_file(path, message))?;
+        let source = read_bounded(file, MAX_SCENE_FILE_BYTES, path)?;
         Self::parse_with_sampler(&source, path, default_sampler)
     }
 
@@ -364,26 +363,29 @@ impl Scene {
     }
 }
 
-/// Reads all of `reader` as UTF-8 text, refusing more than `limit` bytes.
-/// The limit bounds the read itself: `metadata()` reports 0 bytes for a
-/// pipe, `/dev/stdin` or `/dev/zero`, so checking the size first would let
-/// such a read grow until memory runs out.
-pub fn read_bounded(reader: impl std::io::Read, limit: u64) -> Result<String, String> {
+/// Reads all of `reader` as UTF-8 text, refusing more than `limit` bytes;
+/// `path` names it in errors. The limit bounds the read itself:
+/// `metadata()` reports 0 bytes for a pipe, `/dev/stdin` or `/dev/zero`, so
+/// checking the size first would let such a read grow until memory runs
+/// out.
+pub fn read_bounded(
+    reader: impl std::io::Read,
+    limit: u64,
+    path: &Path,
+) -> Result<String, SceneError> {
     use std::io::Read;
     let mut bytes = Vec::new();
     reader
         .take(limit + 1)
         .read_to_end(&mut bytes)
-        .map_err(|e| format!("cannot read the scene file: {e}"))?;
+        .map_err(|e| SceneError::whole_file(path, format!("cannot read the scene file: {e}")))?;
     if bytes.len() as u64 > limit {
-        return Err(format!(
-            "the file is larger than {limit} bytes: scene files are limited to {limit} bytes"
+        return Err(SceneError::whole_file(
+            path,
+            format!(
+                "the file is larger than {limit} bytes: scene files are limited to {limit} bytes"
+            ),
         ));
     }
-    String::from_utf8(bytes).map_err(|e| {
-        format!(
-            "cannot read the scene file: it is not UTF-8 text (byte {} is not valid UTF-8)",
-            e.utf8_error().valid_up_to()
-        )
-    })
+    String::from_utf8(bytes).map_err(|e| SceneError::not_utf8(path, e.as_bytes(), e.utf8_error()))
 }

@@ -146,14 +146,19 @@ fn a_texture_names_exactly_one_kind() {
 #[test]
 fn reads_are_bounded_by_the_limit_not_by_the_reported_size() {
     // An endless reader, like /dev/zero or a pipe: the read must stop.
-    let endless = super::read_bounded(std::io::repeat(b'a'), 1000).unwrap_err();
-    assert!(endless.contains("limited to 1000 bytes"), "{endless}");
+    let path = Path::new("s.toml");
+    let endless = super::read_bounded(std::io::repeat(b'a'), 1000, path).unwrap_err();
+    assert!(
+        endless.message.contains("limited to 1000 bytes"),
+        "{endless}"
+    );
     assert_eq!(
-        super::read_bounded(&b"x = 1"[..], 5),
+        super::read_bounded(&b"x = 1"[..], 5, path),
         Ok("x = 1".to_string())
     );
-    let bytes = super::read_bounded(&[b'a', 0xff][..], 10).unwrap_err();
-    assert!(bytes.contains("byte 1 is not valid UTF-8"), "{bytes}");
+    let bytes = super::read_bounded(&[b'a', 0xff][..], 10, path).unwrap_err();
+    assert_eq!(bytes.location, Some((1, 2)), "{bytes}");
+    assert!(bytes.message.contains("0xFF"), "{bytes}");
 }
 
 #[test]

@@ -278,7 +278,12 @@ const ROWS: &[Row] = &[
             "not_utf8.toml",
             Content::Bytes(b"[camera]\neye = \"\xff\xfe\"\n"),
         )],
-        stderr: &["SCENE: ", "cannot read the scene file", "UTF-8"],
+        // The place of the first bad byte, and the line with it shown as
+        // U+FFFD, never as the raw bytes.
+        stderr: &[
+            "SCENE:2:8: cannot read the scene file: it is not UTF-8 text (the byte 0xFF",
+            "2 | eye = \"\u{fffd}\u{fffd}\"\n",
+        ],
         ..DEFAULT
     },
     Row {

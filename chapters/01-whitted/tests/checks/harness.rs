@@ -213,6 +213,10 @@ pub fn check(row: &Row) -> Result<(), String> {
             row.code
         ));
     }
+    // Bytes of a file that is not UTF-8 must not be echoed raw.
+    if std::str::from_utf8(&output.stderr).is_err() {
+        problems.push("stderr is not UTF-8 text".into());
+    }
     if stderr.contains("panicked") {
         problems.push("it panicked".into());
     }
