@@ -12,6 +12,7 @@ pub mod check;
 pub mod cli;
 pub mod film;
 pub mod image_io;
+pub mod input_file;
 pub mod light;
 pub mod material;
 pub mod math;

@@ -36,7 +36,7 @@ pub fn encode_rgb8_png(
 }
 
 fn decoder(path: &Path, max_bytes: usize) -> Result<png::Decoder<BufReader<File>>, String> {
-    let file = File::open(path).map_err(|e| e.to_string())?;
+    let file = crate::input_file::open_for_reading(path).map_err(|e| e.to_string())?;
     let limits = png::Limits { bytes: max_bytes };
     let mut decoder = png::Decoder::new_with_limits(BufReader::new(file), limits);
     decoder.set_transformations(png::Transformations::normalize_to_color8());

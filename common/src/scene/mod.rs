@@ -180,10 +180,21 @@ impl Scene {
         path: &Path,
         default_sampler: SamplerKind,
     ) -> Result<Self, SceneError> {
-        let file = std::fs::File::open(path).map_err(|e| {
+        let file = crate::input_file::open_for_reading(path).map_err(|e| {
             SceneError::whole_file(path, format!("cannot read the scene file: {e}"))
         })?;
+        let pipe = crate::input_file::is_pipe(&file);
         let source = read_bounded(file, MAX_SCENE_FILE_BYTES, path)?;
+        if source.is_empty() && pipe {
+            // A named pipe that nothing has opened for writing reads as
+            // empty (see `input_file`); "missing field `camera`" would not
+            // say why.
+            return Err(SceneError::whole_file(
+                path,
+                "cannot read the scene file: it is a pipe, and nothing wrote to it \
+                 (start the program writing to a named pipe before the render)",
+            ));
+        }
         Self::parse_with_sampler(&source, path, default_sampler)
     }
 

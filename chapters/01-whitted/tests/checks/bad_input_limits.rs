@@ -164,6 +164,47 @@ fn read_and_output_rows() -> Vec<Row> {
             stderr: &["/dev/zero: ", "scene files are limited to 16777216 bytes"],
             ..DEFAULT
         },
+        // A named pipe that nothing writes to: open() would wait for a
+        // writer for ever.
+        Row {
+            name: "scene_is_a_named_pipe_without_a_writer",
+            scene: None,
+            files: &[("pipe.toml", Content::NamedPipe)],
+            args: &["DIR/pipe.toml", "-o", "DIR/out.png", "--quiet"],
+            stderr: &[
+                "DIR/pipe.toml: cannot read the scene file: it is a pipe, and nothing wrote to it",
+            ],
+            ..DEFAULT
+        },
+        Row {
+            name: "texture_is_a_named_pipe_without_a_writer",
+            scene: Some(texture),
+            files: &[("grid.png", Content::NamedPipe)],
+            stderr: &[
+                "cannot load texture ",
+                "grid.png: it is a named pipe, not a PNG file",
+            ],
+            ..DEFAULT
+        },
+        // A pipe with a writer is read to its end, as before.
+        Row {
+            name: "scene_from_standard_input",
+            scene: None,
+            stdin: Some(valid!()),
+            args: &[
+                "/dev/stdin",
+                "-o",
+                "DIR/out.png",
+                "--width",
+                "8",
+                "--height",
+                "6",
+                "--quiet",
+            ],
+            code: 0,
+            writes: Some("out.png"),
+            ..DEFAULT
+        },
         Row {
             name: "one_file_in_five_textures_is_decoded_once",
             scene: with(&format!(

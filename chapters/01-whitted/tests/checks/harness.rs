@@ -3,10 +3,18 @@
 //! printed, returned and left behind is checked. Shared by `bad_input.rs`
 //! (the format, the file and the command line) and `bad_input_limits.rs`
 //! (the numeric and size limits, and outputs that would clobber inputs).
+//! A run that has not exited after [`TIME_LIMIT`] is killed and fails its
+//! row: bad input must never hang the program.
 #![allow(dead_code)]
 use std::fs;
+use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Output, Stdio};
+use std::time::Duration;
+
+/// How long one run may take: the rows render 8 x 6 pixels, in well under
+/// a second each; a run still going after this has hung.
+pub const TIME_LIMIT: Duration = Duration::from_secs(60);
 
 /// A camera that sees the scene of [`valid!`]; appended to scenes whose
 /// rows are about something else, so that line numbers count from the
@@ -47,6 +55,9 @@ pub struct Row {
     pub stderr: &'static [&'static str],
     /// For a successful run, the image file expected in the folder.
     pub writes: Option<&'static str>,
+    /// Text written to the binary's standard input, a pipe; with `None`
+    /// standard input is empty (`/dev/null`).
+    pub stdin: Option<&'static str>,
 }
 
 /// The contents of an extra file.
@@ -65,6 +76,8 @@ pub enum Content {
     DeepNesting,
     /// A valid 2x2 linear OpenEXR image.
     Exr,
+    /// A named pipe (FIFO) that nothing writes to.
+    NamedPipe,
 }
 
 /// Renders the scene tiny and quietly into `DIR/out.png`.
@@ -89,6 +102,7 @@ pub const DEFAULT: Row = Row {
     code: 1,
     stderr: &[],
     writes: None,
+    stdin: None,
 };
 
 fn grid_png() -> Vec<u8> {
@@ -148,6 +162,10 @@ fn write_content(path: &Path, content: Content) {
         Content::Sparse17MiB => fs::File::create(path)
             .and_then(|file| file.set_len(17 << 20))
             .unwrap(),
+        Content::NamedPipe => {
+            let made = Command::new("mkfifo").arg(path).status();
+            assert!(made.is_ok_and(|status| status.success()), "mkfifo failed");
+        }
         Content::DeepNesting => {
             let depth = 100_000;
             let text = format!("x = {}{}\n", "[".repeat(depth), "]".repeat(depth));
@@ -174,6 +192,49 @@ fn files_under(folder: &Path) -> Vec<PathBuf> {
     found
 }
 
+/// The contents of `path` if it is a regular file: reading a named pipe
+/// would wait for a writer.
+fn regular_contents(path: &Path) -> Option<Vec<u8>> {
+    let regular = fs::symlink_metadata(path).is_ok_and(|m| m.is_file());
+    regular.then(|| fs::read(path).unwrap())
+}
+
+/// Runs `command` with `stdin` on its standard input, collecting what it
+/// prints; an error if it is still running after [`TIME_LIMIT`], when it is
+/// killed.
+fn run_with_time_limit(
+    mut command: Command,
+    stdin: Option<&'static str>,
+) -> Result<Output, String> {
+    let mut child = command
+        .stdin(if stdin.is_some() {
+            Stdio::piped()
+        } else {
+            Stdio::null()
+        })
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the whitted binary runs");
+    if let (Some(text), Some(mut input)) = (stdin, child.stdin.take()) {
+        std::thread::spawn(move || input.write_all(text.as_bytes()));
+    }
+    let pid = child.id();
+    let (sender, receiver) = std::sync::mpsc::channel();
+    std::thread::spawn(move || sender.send(child.wait_with_output()));
+    match receiver.recv_timeout(TIME_LIMIT) {
+        Ok(output) => Ok(output.expect("the whitted binary's output")),
+        Err(_) => {
+            let _ = Command::new("kill")
+                .args(["-KILL", &pid.to_string()])
+                .status();
+            Err(format!(
+                "still running after {TIME_LIMIT:?}: it hung, and was killed"
+            ))
+        }
+    }
+}
+
 /// Runs one row; returns what went wrong, if anything.
 pub fn check(row: &Row) -> Result<(), String> {
     let dir = std::env::temp_dir().join(format!(
@@ -191,18 +252,24 @@ pub fn check(row: &Row) -> Result<(), String> {
         write_content(&dir.join(name), *content);
     }
     let before = files_under(&dir);
-    let contents_before: Vec<Vec<u8>> = before
+    let contents_before: Vec<Option<Vec<u8>>> = before
         .iter()
-        .map(|f| fs::read(dir.join(f)).unwrap())
+        .map(|f| regular_contents(&dir.join(f)))
         .collect();
 
     let (dir_text, scene_text) = (dir.display().to_string(), scene.display().to_string());
     let substitute = |text: &str| text.replace("SCENE", &scene_text).replace("DIR", &dir_text);
-    let output = Command::new(env!("CARGO_BIN_EXE_whitted"))
+    let mut command = Command::new(env!("CARGO_BIN_EXE_whitted"));
+    command
         .args(row.args.iter().map(|arg| substitute(arg)))
-        .current_dir(&dir)
-        .output()
-        .expect("the whitted binary runs");
+        .current_dir(&dir);
+    let output = match run_with_time_limit(command, row.stdin) {
+        Ok(output) => output,
+        Err(problem) => {
+            let _ = fs::remove_dir_all(&dir);
+            return Err(format!("{}: {problem}", row.name));
+        }
+    };
     let stderr = String::from_utf8_lossy(&output.stderr);
 
     let mut problems = Vec::new();
@@ -256,7 +323,7 @@ pub fn check(row: &Row) -> Result<(), String> {
         ));
     }
     for (file, old) in before.iter().zip(&contents_before) {
-        if fs::read(dir.join(file)).ok().as_ref() != Some(old) {
+        if regular_contents(&dir.join(file)) != *old {
             problems.push(format!("{} was changed", file.display()));
         }
     }

@@ -1,0 +1,134 @@
+//! Opening the files a render reads, without waiting for a writer
+//! (chapter 1).
+//!
+//! `open()` on a named pipe (FIFO) for reading blocks until some process
+//! opens it for writing, so a scene or texture path naming a FIFO that
+//! nothing writes to would hang the render before it reads a byte. Opened
+//! with `O_NONBLOCK`, the call returns at once; the flag is then cleared,
+//! so reads block as usual, and a FIFO with no writer reads as end of file
+//! (POSIX, `read()` on a FIFO: "no process has the pipe open for writing,
+//! read() shall return 0"). A pipe that has a writer, such as `<(cat
+//! scene.toml)` or `/dev/stdin`, reads as before. On a regular file the
+//! flag changes nothing.
+
+use std::fs::File;
+use std::io;
+use std::path::Path;
+
+/// Opens `path` for reading; on a named pipe, without waiting for a writer.
+pub fn open_for_reading(path: &Path) -> io::Result<File> {
+    #[cfg(unix)]
+    {
+        use rustix::fs::{OFlags, fcntl_getfl, fcntl_setfl};
+        use std::os::unix::fs::OpenOptionsExt;
+        let file = std::fs::OpenOptions::new()
+            .read(true)
+            .custom_flags(OFlags::NONBLOCK.bits() as i32)
+            .open(path)?;
+        // Reads must block again: a writer that has not yet written would
+        // otherwise read as an error (EAGAIN) rather than as its data.
+        let flags = fcntl_getfl(&file)?;
+        fcntl_setfl(&file, flags - OFlags::NONBLOCK)?;
+        Ok(file)
+    }
+    #[cfg(not(unix))]
+    {
+        File::open(path)
+    }
+}
+
+/// True if `file` is a pipe, named or not (`<(cmd)` and `/dev/stdin` on a
+/// pipe are pipes too): a read that found nothing there means that nothing
+/// was writing.
+pub fn is_pipe(file: &File) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        file.metadata().is_ok_and(|m| m.file_type().is_fifo())
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = file;
+        false
+    }
+}
+
+#[cfg(all(test, unix))]
+mod tests {
+    use super::*;
+    use std::io::{Read, Write};
+    use std::time::{Duration, Instant};
+
+    fn make_fifo(path: &Path) {
+        let status = std::process::Command::new("mkfifo")
+            .arg(path)
+            .status()
+            .expect("mkfifo runs");
+        assert!(status.success());
+    }
+
+    #[test]
+    fn a_named_pipe_without_a_writer_opens_at_once_and_reads_empty() {
+        let dir = std::env::temp_dir().join(format!("drt-input-fifo-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let fifo = dir.join("nobody-writes.toml");
+        make_fifo(&fifo);
+        // On a thread, so that a regression fails the test instead of
+        // hanging it: File::open would block here forever.
+        let (sender, receiver) = std::sync::mpsc::channel();
+        let path = fifo.clone();
+        std::thread::spawn(move || {
+            let mut file = open_for_reading(&path).unwrap();
+            let mut text = String::new();
+            file.read_to_string(&mut text).unwrap();
+            sender.send((text, is_pipe(&file))).unwrap();
+        });
+        let (text, pipe) = receiver
+            .recv_timeout(Duration::from_secs(10))
+            .expect("opening a named pipe with no writer returns");
+        assert_eq!((text.as_str(), pipe), ("", true));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_named_pipe_with_a_slow_writer_reads_all_it_writes() {
+        let dir = std::env::temp_dir().join(format!("drt-input-writer-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let fifo = dir.join("written.toml");
+        make_fifo(&fifo);
+        // Opened for reading and writing, which Linux does without waiting
+        // for a reader, so that the writer is there before the reader opens.
+        let mut pipe = std::fs::OpenOptions::new()
+            .read(true)
+            .write(true)
+            .open(&fifo)
+            .unwrap();
+        let writer = std::thread::spawn(move || {
+            pipe.write_all(b"a = 1\n").unwrap();
+            // Nothing to read for a while: with O_NONBLOCK still set, the
+            // reader's next read would fail with EAGAIN.
+            std::thread::sleep(Duration::from_millis(200));
+            pipe.write_all(b"b = 2\n").unwrap();
+        });
+        let start = Instant::now();
+        let mut file = open_for_reading(&fifo).unwrap();
+        let mut text = String::new();
+        file.read_to_string(&mut text).unwrap();
+        writer.join().unwrap();
+        assert_eq!(text, "a = 1\nb = 2\n");
+        assert!(start.elapsed() >= Duration::from_millis(200));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn regular_files_read_as_before() {
+        let path = std::env::temp_dir().join(format!("drt-input-file-{}", std::process::id()));
+        std::fs::write(&path, "x = 1").unwrap();
+        let mut file = open_for_reading(&path).unwrap();
+        let mut text = String::new();
+        file.read_to_string(&mut text).unwrap();
+        assert_eq!(text, "x = 1");
+        assert!(!is_pipe(&file));
+        std::fs::remove_file(&path).unwrap();
+    }
+}
