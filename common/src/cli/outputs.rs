@@ -7,7 +7,8 @@
 //! file, and so is a hard link (same device and inode), and a path that does
 //! not exist yet is resolved through its folder.
 
-use crate::image_io::ImageFormat;
+use crate::image_io::{ImageFormat, check_can_write};
+use crate::scene::shortened_path;
 use std::path::{Path, PathBuf};
 
 /// The absolute, symlink-free path `path` names, or would name once
@@ -39,14 +40,18 @@ pub fn same_file(a: &Path, b: &Path) -> bool {
 }
 
 /// `output` must be a file name (no trailing `/`) in a folder that exists,
-/// and not an existing folder.
+/// not an existing folder, and a name the file system accepts in a folder
+/// this process may write.
 fn check_writable(flag: &str, output: &Path) -> Result<(), String> {
     let text = output.as_os_str().to_string_lossy();
     if text.ends_with('/') || text.ends_with(std::path::MAIN_SEPARATOR) {
         return Err(format!(
-            "{flag} {text}: the trailing `/` names a folder; name an image file, such as \
+            "{flag} {}: the trailing `/` names a folder; name an image file, such as \
              {}",
-            Path::new(text.trim_end_matches(['/', std::path::MAIN_SEPARATOR])).display()
+            shortened_path(output),
+            shortened_path(Path::new(
+                text.trim_end_matches(['/', std::path::MAIN_SEPARATOR])
+            ))
         ));
     }
     let folder = match output.parent() {
@@ -56,24 +61,26 @@ fn check_writable(flag: &str, output: &Path) -> Result<(), String> {
     if !folder.exists() {
         return Err(format!(
             "cannot write {}: the folder {} does not exist",
-            output.display(),
-            folder.display()
+            shortened_path(output),
+            shortened_path(folder)
         ));
     }
     if !folder.is_dir() {
         return Err(format!(
             "cannot write {}: {} is a file, not a folder",
-            output.display(),
-            folder.display()
+            shortened_path(output),
+            shortened_path(folder)
         ));
     }
     if output.is_dir() {
         return Err(format!(
             "cannot write {}: it is a folder; name an image file inside it",
-            output.display()
+            shortened_path(output)
         ));
     }
-    Ok(())
+    // A name too long for the file system, or a folder this process may
+    // not create files in: found now, not after the render.
+    check_can_write(output)
 }
 
 /// Checks the image path `output` and the optional `variance` path: each
@@ -92,8 +99,8 @@ pub fn check_outputs(
             return Err(format!(
                 "-o {} and --variance {} name the same file; the variance would replace the \
                  image",
-                output.display(),
-                path.display()
+                shortened_path(output),
+                shortened_path(path)
             ));
         }
         outputs.push(("--variance", path));
@@ -103,8 +110,8 @@ pub fn check_outputs(
         if let Some(input) = inputs.iter().find(|input| same_file(path, input)) {
             return Err(format!(
                 "{flag} {} names {}, an input of this render; writing it would destroy it",
-                path.display(),
-                input.display()
+                shortened_path(path),
+                shortened_path(input)
             ));
         }
     }
@@ -114,7 +121,7 @@ pub fn check_outputs(
     {
         return Err(format!(
             "--variance {}: the variance image must be an .exr file",
-            path.display()
+            shortened_path(path)
         ));
     }
     Ok(())

@@ -14,6 +14,6 @@ pub use srgb::{
     linear_to_srgb, linear_to_srgb8, srgb_to_linear, srgb8_pixels_to_linear, srgb8_to_linear_rgb,
 };
 pub use write::{
-    ImageFormat, MAX_READ_PIXELS, encode_linear_image, read_linear_image, write_atomically,
-    write_linear_image,
+    ImageFormat, MAX_READ_PIXELS, check_can_write, encode_linear_image, read_linear_image,
+    write_atomically, write_linear_image,
 };

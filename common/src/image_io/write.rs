@@ -2,6 +2,7 @@
 
 use super::srgb::{linear_to_srgb8, srgb8_pixels_to_linear};
 use crate::math::Vec3A;
+use crate::scene::shortened_path;
 use std::fs;
 use std::io::{BufWriter, Cursor, Seek, Write};
 use std::path::{Path, PathBuf};
@@ -29,7 +30,7 @@ impl ImageFormat {
             Some("exr") => Ok(Self::Exr),
             _ => Err(format!(
                 "cannot tell the image format of {}: the output must end in .png or .exr",
-                path.display()
+                shortened_path(path)
             )),
         }
     }
@@ -39,6 +40,35 @@ impl ImageFormat {
 /// the same path at once (two tests in one binary, say) each fill their own.
 static NEXT_TEMPORARY: AtomicU64 = AtomicU64::new(0);
 
+/// A fresh temporary path beside `path`, for a file to be renamed over it:
+/// in the same folder, since only a rename within one file system is
+/// atomic. Its name does not depend on `path`'s, which may be as long as
+/// the file system allows (255 bytes), and is at most 47 bytes long.
+fn temporary_beside(path: &Path) -> Result<PathBuf, String> {
+    if path.file_name().is_none() {
+        return Err(format!("{} is not a file name", shortened_path(path)));
+    }
+    let number = NEXT_TEMPORARY.fetch_add(1, Ordering::Relaxed);
+    Ok(path.with_file_name(format!(".unfinished-{}-{number}.tmp", std::process::id())))
+}
+
+/// Checks that `path` can be written, without touching it: the file
+/// system accepts its name, and the folder lets this process create the
+/// temporary file [`write_linear_image`] would write first. So a render
+/// that could not save its image is refused before it starts.
+pub fn check_can_write(path: &Path) -> Result<(), String> {
+    let fail = |e: std::io::Error| format!("cannot write {}: {e}", shortened_path(path));
+    // `stat` of a name the file system cannot hold fails with "File name
+    // too long" rather than "not found".
+    match fs::symlink_metadata(path) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(fail(e)),
+        _ => {}
+    }
+    let temporary = temporary_beside(path)?;
+    fs::File::create_new(&temporary).map_err(fail)?;
+    fs::remove_file(&temporary).map_err(fail)
+}
+
 /// Writes `path` through `write`, which fills a temporary file in the same
 /// folder that is then renamed over `path`, so `path` holds either its old
 /// contents or all of the new ones.
@@ -46,14 +76,7 @@ fn write_atomically_with(
     path: &Path,
     write: impl FnOnce(&mut BufWriter<fs::File>) -> Result<(), String>,
 ) -> Result<(), String> {
-    let name = path
-        .file_name()
-        .ok_or_else(|| format!("{} is not a file name", path.display()))?;
-    let mut temporary_name = std::ffi::OsString::from(".");
-    temporary_name.push(name);
-    let number = NEXT_TEMPORARY.fetch_add(1, Ordering::Relaxed);
-    temporary_name.push(format!(".{}.{number}.tmp", std::process::id()));
-    let temporary: PathBuf = path.with_file_name(temporary_name);
+    let temporary = temporary_beside(path)?;
     // `create_new`: a name this process has not used, in a folder another
     // process may share, is still refused rather than overwritten.
     let written = fs::File::create_new(&temporary)
@@ -66,14 +89,14 @@ fn write_atomically_with(
     if let Err(e) = written {
         // A full disk fails part-way, leaving part of the image behind.
         let _ = fs::remove_file(&temporary);
-        return Err(format!("cannot write {}: {e}", path.display()));
+        return Err(format!("cannot write {}: {e}", shortened_path(path)));
     }
     fs::rename(&temporary, path).map_err(|e| {
         let _ = fs::remove_file(&temporary);
         format!(
             "cannot rename {} to {}: {e}",
-            temporary.display(),
-            path.display()
+            shortened_path(&temporary),
+            shortened_path(path)
         )
     })
 }
@@ -299,6 +322,57 @@ mod tests {
         // No temporary file is left behind.
         let leftovers: Vec<_> = fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()).collect();
         assert_eq!(leftovers.len(), 2);
+        fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn the_longest_legal_name_is_written_and_a_longer_one_refused_before() {
+        let dir = std::env::temp_dir().join(format!("drt-long-name-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        // 255 bytes, the most most file systems (ext4, tmpfs, XFS, btrfs)
+        // allow; the temporary file once prefixed it with `.` and suffixed
+        // `.PID.N.tmp`, which no file system accepted.
+        let longest = dir.join(format!("{}.png", "a".repeat(251)));
+        assert_eq!(check_can_write(&longest), Ok(()));
+        write_linear_image(&longest, 1, 1, &[Vec3A::ONE]).unwrap();
+        assert_eq!(read_linear_image(&longest).unwrap().2, [Vec3A::ONE]);
+        let too_long = dir.join(format!("{}.png", "a".repeat(252)));
+        let error = check_can_write(&too_long).unwrap_err();
+        // The name is echoed cut, as the scene loader cuts names.
+        assert!(
+            error.starts_with(&format!(
+                "cannot write {}/{}...: ",
+                shortened_path(&dir),
+                "a".repeat(60)
+            )),
+            "{error}"
+        );
+        assert!(error.len() < 200, "{error}");
+        assert_eq!(
+            fs::read_dir(&dir).unwrap().count(),
+            1,
+            "a file was left behind"
+        );
+        fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn a_folder_that_refuses_new_files_is_found_before_writing() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = std::env::temp_dir().join(format!("drt-read-only-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        fs::set_permissions(&dir, fs::Permissions::from_mode(0o555)).unwrap();
+        let result = check_can_write(&dir.join("out.png"));
+        // Root may write anywhere: then the check rightly passes.
+        let root = fs::File::create_new(dir.join("probe")).is_ok();
+        fs::set_permissions(&dir, fs::Permissions::from_mode(0o755)).unwrap();
+        if root {
+            assert_eq!(result, Ok(()));
+        } else {
+            let error = result.unwrap_err();
+            assert!(error.contains("ermission denied"), "{error}");
+        }
         fs::remove_dir_all(&dir).unwrap();
     }
 

@@ -42,6 +42,18 @@ pub fn shortened(name: &str) -> String {
     }
 }
 
+/// `path` for a message, each of its components cut to
+/// [`MAX_ECHOED_CHARS`] with an ellipsis, as [`shortened`] cuts a name: a
+/// file name may be 255 bytes long, and a path 4096.
+pub fn shortened_path(path: &std::path::Path) -> String {
+    let text = path.display().to_string();
+    let parts: Vec<String> = text
+        .split(std::path::MAIN_SEPARATOR)
+        .map(shortened)
+        .collect();
+    parts.join(std::path::MAIN_SEPARATOR_STR)
+}
+
 /// What to say about an unknown `name` among the `known` ones: all of them
 /// when they are few, otherwise the nearest few by edit distance.
 pub fn suggest(name: &str, known: &[&str]) -> String {

@@ -24,7 +24,7 @@ mod values;
 pub use accelerated::Acceleration;
 pub use error::SceneError;
 pub use features::SceneFeature;
-pub use messages::MAX_ECHOED_CHARS;
+pub use messages::{MAX_ECHOED_CHARS, shortened_path};
 pub use motion::{AnyShape, Moving, Shutter};
 
 use crate::camera::Camera;

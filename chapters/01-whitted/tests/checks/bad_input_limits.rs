@@ -13,6 +13,11 @@ fn leak(text: String) -> &'static str {
     Box::leak(text.into_boxed_str())
 }
 
+/// `args` with a static lifetime, for rows built at run time.
+fn leak_args(args: Vec<&'static str>) -> &'static [&'static str] {
+    Box::leak(args.into_boxed_slice())
+}
+
 /// The valid scene with `table` appended, its camera last.
 fn with(table: &str) -> Option<&'static str> {
     Some(leak(format!(
@@ -155,7 +160,41 @@ fn read_and_output_rows() -> Vec<Row> {
     let shared: String = (0..5)
         .map(|i| format!("[textures.t{i}]\nimage = {{ path = \"grid.png\", frequency = {i}.5 }}\n"))
         .collect();
+    // The longest name most file systems allow, 255 bytes, and one more.
+    let longest = leak(format!("{}.png", "a".repeat(251)));
+    let too_long = leak(format!("DIR/{}.png", "a".repeat(252)));
     vec![
+        // Its temporary file, `.NAME.PID.N.tmp`, was once too long to make.
+        Row {
+            name: "output_name_of_255_bytes",
+            args: leak_args(vec![
+                "SCENE",
+                "-o",
+                leak(format!("DIR/{longest}")),
+                "--width",
+                "8",
+                "--height",
+                "6",
+                "--quiet",
+            ]),
+            code: 0,
+            writes: Some(longest),
+            ..DEFAULT
+        },
+        // Refused before the render, which at this size and spp would take
+        // minutes (and the row its time limit); the name is echoed cut.
+        Row {
+            name: "output_name_too_long",
+            args: leak_args(vec![
+                "SCENE", "-o", too_long, "--width", "4096", "--height", "4096", "--spp", "1024",
+                "--quiet",
+            ]),
+            stderr: leak_args(vec![leak(format!(
+                "error: cannot write DIR/{}...: File name too long",
+                "a".repeat(60)
+            ))]),
+            ..DEFAULT
+        },
         // A device whose size reads 0 and whose content never ends.
         Row {
             name: "scene_is_dev_zero",
