@@ -4,10 +4,12 @@
 //! sRGB transfer function, or as 32-bit float OpenEXR, by the output file's
 //! extension. Files appear atomically: the image is written to a temporary
 //! file beside the target and renamed over it, so an interrupted render
-//! never leaves half a file.
+//! never leaves half a file, and a signal during the write removes the
+//! temporary file (`temporary.rs`).
 
 pub mod png;
 mod srgb;
+mod temporary;
 mod write;
 
 pub use srgb::{

@@ -65,6 +65,7 @@ pub fn check_can_write(path: &Path) -> Result<(), String> {
         _ => {}
     }
     let temporary = temporary_beside(path)?;
+    let _listed = super::temporary::list(&temporary);
     fs::File::create_new(&temporary).map_err(fail)?;
     fs::remove_file(&temporary).map_err(fail)
 }
@@ -77,6 +78,8 @@ fn write_atomically_with(
     write: impl FnOnce(&mut BufWriter<fs::File>) -> Result<(), String>,
 ) -> Result<(), String> {
     let temporary = temporary_beside(path)?;
+    // Until it is renamed or removed, a signal removes it (`temporary.rs`).
+    let _listed = super::temporary::list(&temporary);
     // `create_new`: a name this process has not used, in a folder another
     // process may share, is still refused rather than overwritten.
     let written = fs::File::create_new(&temporary)

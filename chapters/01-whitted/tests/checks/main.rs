@@ -17,6 +17,7 @@ mod harness;
 mod bad_input;
 mod bad_input_limits;
 mod chain;
+mod interrupted_write;
 mod materials;
 mod physics;
 mod point_light_direction;

@@ -1,0 +1,99 @@
+//! A signal during the write of the image must not leave the half-written
+//! temporary file behind: the real `whitted` binary writes a 1024 x 1024
+//! EXR (about a third of a second of writing in the test build), and is
+//! sent SIGTERM or SIGINT as soon as its temporary file holds any bytes.
+//! It must exit with 128 plus the signal's number, and leave the folder
+//! as it was: no temporary, no image.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// A scene with a camera only: every pixel is the background, so the
+/// render is quick and the write is most of the run.
+const CAMERA_ONLY: &str = "[camera]\neye = [0, 0, 0]\nlook_at = [0, 0, 1]\nfov = 40\n";
+
+/// How long one attempt may wait for the temporary file to appear.
+const PATIENCE: Duration = Duration::from_secs(60);
+
+/// The first temporary file in `dir` that holds bytes: the image being
+/// written, not the empty file `check_outputs` makes and removes.
+fn written_temporary(dir: &Path) -> Option<PathBuf> {
+    fs::read_dir(dir)
+        .ok()?
+        .filter_map(Result::ok)
+        .find_map(|entry| {
+            let name = entry.file_name();
+            let size = entry.metadata().map_or(0, |m| m.len());
+            (name.to_string_lossy().ends_with(".tmp") && size > 0).then(|| entry.path())
+        })
+}
+
+fn start(dir: &Path, side: u32) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_whitted"))
+        .arg(dir.join("scene.toml"))
+        .args(["-o", "out.exr", "--spp", "1", "--max-depth", "0", "--quiet"])
+        .args(["--width", &side.to_string(), "--height", &side.to_string()])
+        .current_dir(dir)
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("the whitted binary runs")
+}
+
+/// Sends `signal` (a name `kill` knows) to the binary mid-write; the
+/// status it exited with, and the folder's files after.
+fn interrupt_write(name: &str, signal: &str) -> (Option<i32>, Vec<String>) {
+    let dir = std::env::temp_dir().join(format!("whitted-interrupt-{}-{name}", std::process::id()));
+    let _ = fs::remove_dir_all(&dir);
+    fs::create_dir_all(&dir).unwrap();
+    fs::write(dir.join("scene.toml"), CAMERA_ONLY).unwrap();
+    // Should the write ever end before it is seen, a larger image takes
+    // longer; in practice the first attempt sees it.
+    for side in [1024, 2048, 4096] {
+        let mut child = start(&dir, side);
+        let start = Instant::now();
+        let mut seen = false;
+        while child.try_wait().unwrap().is_none() && start.elapsed() < PATIENCE {
+            if written_temporary(&dir).is_some() {
+                let sent = Command::new("kill")
+                    .args([&format!("-{signal}"), &child.id().to_string()])
+                    .status()
+                    .expect("kill runs");
+                assert!(sent.success());
+                seen = true;
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        if !seen {
+            let _ = child.kill();
+            let _ = child.wait();
+            let _ = fs::remove_file(dir.join("out.exr"));
+            continue;
+        }
+        let status = child.wait().unwrap();
+        let mut files: Vec<String> = fs::read_dir(&dir)
+            .unwrap()
+            .map(|entry| entry.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        files.sort();
+        fs::remove_dir_all(&dir).unwrap();
+        return (status.code(), files);
+    }
+    panic!("the temporary file was never seen while the image was written");
+}
+
+#[test]
+fn sigterm_during_the_write_removes_the_temporary_file() {
+    let (code, files) = interrupt_write("term", "TERM");
+    assert_eq!(files, ["scene.toml"], "left behind");
+    assert_eq!(code, Some(143));
+}
+
+#[test]
+fn ctrl_c_during_the_write_removes_the_temporary_file() {
+    let (code, files) = interrupt_write("int", "INT");
+    assert_eq!(files, ["scene.toml"], "left behind");
+    assert_eq!(code, Some(130));
+}

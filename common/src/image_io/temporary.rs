@@ -1,0 +1,83 @@
+//! Temporary files that a signal does not leave behind (chapter 1).
+//!
+//! An image is written to a temporary file beside its target and renamed
+//! over it (`write.rs`), so the target never holds half an image. A signal
+//! that ends the program during the write (Ctrl-C's SIGINT, SIGTERM from
+//! `kill` or a job runner, SIGHUP from a closed terminal) would still leave
+//! the half-written temporary behind. So each temporary file is listed
+//! here while it exists, and the first of those signals removes every
+//! listed file and exits with the status a shell gives a program that
+//! signal killed: 128 plus its number (130 for SIGINT, 143 for SIGTERM,
+//! 129 for SIGHUP).
+//!
+//! The signals arrive on a thread of their own (signal-hook's iterator,
+//! started with the first temporary file), so the removal is ordinary
+//! code rather than a signal handler. The list is locked only to add or
+//! take off a name, never while a file is written.
+
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, MutexGuard, Once};
+
+/// The temporary files that exist now, by path.
+static TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// Starts the signal thread once.
+static LISTENING: Once = Once::new();
+
+/// A temporary file on the list; dropping it takes the file off the list
+/// (after its owner has renamed or removed the file).
+pub(super) struct Listed {
+    path: PathBuf,
+}
+
+/// Lists `path`, which must be listed before the file is created, so that
+/// no signal can come between its creation and its listing.
+pub(super) fn list(path: &Path) -> Listed {
+    listen_for_signals();
+    temporaries().push(path.to_path_buf());
+    Listed {
+        path: path.to_path_buf(),
+    }
+}
+
+impl Drop for Listed {
+    fn drop(&mut self) {
+        let mut temporaries = temporaries();
+        if let Some(index) = temporaries.iter().position(|p| *p == self.path) {
+            temporaries.swap_remove(index);
+        }
+    }
+}
+
+/// The list, even if a thread panicked while holding it: a list of paths
+/// is valid at every step.
+fn temporaries() -> MutexGuard<'static, Vec<PathBuf>> {
+    TEMPORARIES
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+fn listen_for_signals() {
+    #[cfg(unix)]
+    LISTENING.call_once(|| {
+        use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+        // Without the thread, the signals keep their default action, which
+        // ends the program as before, only without the clean-up.
+        let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP]) else {
+            return;
+        };
+        let _ = std::thread::Builder::new()
+            .name("temporary-file-cleanup".into())
+            .spawn(move || {
+                if let Some(signal) = signals.forever().next() {
+                    // Held to the exit, so that no new file is listed and
+                    // created after this removal.
+                    let mut temporaries = temporaries();
+                    for path in temporaries.drain(..) {
+                        let _ = std::fs::remove_file(path);
+                    }
+                    std::process::exit(128 + signal);
+                }
+            });
+    });
+}
