@@ -217,6 +217,34 @@ impl Film {
         }
     }
 
+    /// [`Film::black`], or a message if memory for it cannot be had. The
+    /// largest film the limits allow, 8192 x 8192, takes 2 GiB: where the
+    /// address space is limited (`ulimit -v`), asking for it can fail, and
+    /// a failed `vec!` aborts the program rather than saying so.
+    pub fn try_black(width: u32, height: u32) -> Result<Self, String> {
+        let count = width as usize * height as usize;
+        let (mut pixels, mut variance) = (Vec::new(), Vec::new());
+        // Both reserved before either is filled: a refusal comes at once.
+        pixels
+            .try_reserve_exact(count)
+            .and_then(|()| variance.try_reserve_exact(count))
+            .map_err(|_| {
+                format!(
+                    "cannot allocate the film of {width}x{height} pixels: it takes {} MiB for \
+                     the means and the variances, and the system refused the memory",
+                    (2 * count * std::mem::size_of::<Vec3A>()) >> 20
+                )
+            })?;
+        pixels.resize(count, Vec3A::ZERO);
+        variance.resize(count, Vec3A::ZERO);
+        Ok(Self {
+            width,
+            height,
+            pixels,
+            variance,
+        })
+    }
+
     /// The pixel at column `x`, row `y`.
     pub fn pixel(&self, x: u32, y: u32) -> Vec3A {
         self.pixels[(y * self.width + x) as usize]

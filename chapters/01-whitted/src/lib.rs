@@ -65,7 +65,18 @@ pub fn render_with<T: Tracer>(
 }
 // ANCHOR_END: render_with
 
-// ANCHOR: render_with_limits
+/// [`render_with`], or a message if the image cannot be allocated: what the
+/// binaries call, since their image size comes from the user.
+pub fn try_render_with<T: Tracer>(
+    tracer: &T,
+    scene: &Scene,
+    settings: &RenderSettings,
+    progress: Progress,
+) -> Result<Render, String> {
+    let limits = RayTreeLimits::new(settings.max_depth);
+    try_render_with_limits(tracer, scene, settings, limits, progress)
+}
+
 /// [`render_with`], with other limits of the ray tree (to measure what the
 /// course's limits change).
 pub fn render_with_limits<T: Tracer>(
@@ -75,9 +86,23 @@ pub fn render_with_limits<T: Tracer>(
     limits: RayTreeLimits,
     progress: Progress,
 ) -> Render {
+    try_render_with_limits(tracer, scene, settings, limits, progress)
+        .unwrap_or_else(|message| panic!("{message}"))
+}
+
+// ANCHOR: render_with_limits
+/// The render of [`render_with_limits`], or a message if the image cannot
+/// be allocated.
+fn try_render_with_limits<T: Tracer>(
+    tracer: &T,
+    scene: &Scene,
+    settings: &RenderSettings,
+    limits: RayTreeLimits,
+    progress: Progress,
+) -> Result<Render, String> {
     let camera = scene.camera(settings.width, settings.height);
     let outer = Outer::new(tracer);
-    common::render::render(settings, progress, |film, sampler, rays| {
+    common::render::try_render(settings, progress, |film, sampler, rays| {
         let mut context = TraceContext::new(scene, limits, sampler, rays);
         context.rays.camera += 1;
         let ray = tracer.camera_ray(&camera, film, &mut context);

@@ -6,5 +6,7 @@ use std::process::ExitCode;
 
 fn main() -> ExitCode {
     let chapter = whitted::CHAPTER;
-    common::cli::main(chapter, whitted::render)
+    common::cli::main(chapter, |scene, settings, progress| {
+        whitted::try_render_with(&whitted::Whitted, scene, settings, progress)
+    })
 }

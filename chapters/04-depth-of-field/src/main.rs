@@ -15,7 +15,7 @@ fn main() -> ExitCode {
         chapter,
         |scene, settings, progress, flags: &DepthOfFieldFlags| {
             let tracer = flags.tracer(settings)?;
-            Ok(whitted::render_with(&tracer, scene, settings, progress))
+            whitted::try_render_with(&tracer, scene, settings, progress)
         },
     )
 }

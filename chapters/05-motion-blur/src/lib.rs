@@ -98,6 +98,17 @@ pub fn render_with(
     whitted::render_with(tracer, scene, &tracer.settings(settings), progress)
 }
 
+/// [`render_with`], or a message if the image cannot be allocated (the
+/// binary's call).
+pub fn try_render_with(
+    tracer: &MotionBlur,
+    scene: &Scene,
+    settings: &RenderSettings,
+    progress: Progress,
+) -> Result<Render, String> {
+    whitted::try_render_with(tracer, scene, &tracer.settings(settings), progress)
+}
+
 /// This chapter's binary, as the shared command line names it: its number,
 /// its name, and its sampling defaults (`common::render::SamplingDefaults`).
 pub const CHAPTER: common::cli::Chapter = common::cli::Chapter {

@@ -14,7 +14,7 @@ fn main() -> ExitCode {
         chapter,
         |scene, settings, progress, flags: &MotionBlurFlags| {
             let tracer = flags.tracer(settings)?;
-            Ok(motion_blur::render_with(&tracer, scene, settings, progress))
+            motion_blur::try_render_with(&tracer, scene, settings, progress)
         },
     )
 }

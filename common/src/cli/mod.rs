@@ -162,11 +162,15 @@ pub struct ChapterArgs<F: clap::Args> {
     pub chapter: F,
 }
 
-/// Parses the command line and runs `render`; the whole of a chapter's
-/// `main` for a chapter without flags of its own.
-pub fn main(chapter: Chapter, render: RenderFn) -> ExitCode {
+/// Parses the command line and runs `render`, which says so if the image
+/// cannot be allocated; the whole of a chapter's `main` for a chapter
+/// without flags of its own.
+pub fn main<R>(chapter: Chapter, render: R) -> ExitCode
+where
+    R: Fn(&Scene, &RenderSettings, Progress) -> Result<Render, String> + Sync,
+{
     main_with_flags(chapter, |scene, settings, progress, _: &NoFlags| {
-        Ok(render(scene, settings, progress))
+        render(scene, settings, progress)
     })
 }
 

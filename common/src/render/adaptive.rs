@@ -209,15 +209,30 @@ pub fn pilot_spp(settings: &RenderSettings) -> u32 {
 }
 
 // ANCHOR: adaptive_render
-/// [`super::render`] with adaptive sampling: a pilot pass, then the rest of
-/// the budget where the pilot's neighbours were noisy.
-pub(super) fn render<F>(settings: &RenderSettings, progress: Progress, radiance: F) -> Render
+/// [`super::try_render`] with adaptive sampling: a pilot pass, then the
+/// rest of the budget where the pilot's neighbours were noisy.
+pub(super) fn render<F>(
+    settings: &RenderSettings,
+    progress: Progress,
+    radiance: F,
+) -> Result<Render, String>
 where
     F: Fn(Vec2, &mut PixelSampler, &mut RayCounts) -> Vec3A + Sync,
 {
     let (width, height) = (settings.width as usize, settings.height as usize);
+    // The film and the accumulators first, so that a render that cannot
+    // have the memory is refused before any work.
+    let mut film = Film::try_black(settings.width, settings.height)?;
+    let mut pixels = Vec::new();
+    pixels.try_reserve_exact(width * height).map_err(|_| {
+        format!(
+            "cannot allocate adaptive sampling's sums for {width}x{height} pixels: they take \
+             {} MiB, and the system refused the memory",
+            (width * height * std::mem::size_of::<PixelAccumulator>()) >> 20
+        )
+    })?;
+    pixels.resize(width * height, PixelAccumulator::default());
     let bar = progress_bar(2 * height as u64, progress);
-    let mut pixels = vec![PixelAccumulator::default(); width * height];
     let pilot = pilot_spp(settings);
     let (mut rays, mut repairs) = add_samples(
         settings,
@@ -256,18 +271,15 @@ where
     repairs += second_repairs;
     bar.finish_and_clear();
 
-    let (pixels, variance) = pixels.iter().map(PixelAccumulator::finish).unzip();
-    Render {
-        film: Film {
-            width: settings.width,
-            height: settings.height,
-            pixels,
-            variance,
-        },
+    for ((mean, variance), pixel) in film.pixels.iter_mut().zip(&mut film.variance).zip(&pixels) {
+        (*mean, *variance) = pixel.finish();
+    }
+    Ok(Render {
+        film,
         rays,
         repairs,
         sample_counts: Some(counts.iter().map(|n| pilot + n).collect()),
-    }
+    })
 }
 // ANCHOR_END: adaptive_render
 

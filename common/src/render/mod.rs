@@ -56,8 +56,25 @@ pub enum Progress {
 /// Renders an image: `radiance` maps a camera sample's film position (in
 /// pixels: pixel (x, y) covers `[x, x+1) × [y, y+1)`) to the radiance it
 /// sees, drawing the sample's further dimensions from the sampler it is
-/// given and counting the rays it casts.
+/// given and counting the rays it casts. For images known to fit in
+/// memory (tests, figures): a film that cannot be allocated panics;
+/// [`try_render`] says so instead.
 pub fn render<F>(settings: &RenderSettings, progress: Progress, radiance: F) -> Render
+where
+    F: Fn(Vec2, &mut PixelSampler, &mut RayCounts) -> Vec3A + Sync,
+{
+    try_render(settings, progress, radiance).unwrap_or_else(|message| panic!("{message}"))
+}
+
+/// [`render`], or a message if the film cannot be allocated. The film is
+/// allocated first, before any work, and each row is rendered straight
+/// into it: the render holds one copy of the image, not a copy per row as
+/// well while the rows are gathered.
+pub fn try_render<F>(
+    settings: &RenderSettings,
+    progress: Progress,
+    radiance: F,
+) -> Result<Render, String>
 where
     F: Fn(Vec2, &mut PixelSampler, &mut RayCounts) -> Vec3A + Sync,
 {
@@ -65,10 +82,15 @@ where
         return adaptive::render(settings, progress, radiance);
     }
     let (width, height) = (settings.width, settings.height);
+    let mut film = Film::try_black(width, height)?;
     let bar = progress_bar(height as u64, progress);
-    let rows: Vec<Row> = (0..height)
-        .into_par_iter()
-        .map(|y| {
+    let rows = film.pixels.par_chunks_mut(width as usize);
+    let variance_rows = film.variance.par_chunks_mut(width as usize);
+    let (rays, repairs) = rows
+        .zip(variance_rows)
+        .enumerate()
+        .map(|(y, (means, variances))| {
+            let y = y as u32;
             let mut rays = RayCounts::default();
             let mut repairs = SampleRepairs::default();
             // One sampler per row: its buffers are reused for every pixel.
@@ -78,65 +100,33 @@ where
                 settings.spp,
                 settings.seed,
             );
-            let row = (0..width)
-                .map(|x| {
-                    // ANCHOR: pixel_samples
-                    sampler.start_pixel(x, y);
-                    let mut pixel = PixelAccumulator::default();
-                    let corner = Vec2::new(x as f32, y as f32);
-                    for index in 0..settings.spp {
-                        let film = corner + sampler.start_sample(index);
-                        pixel.add(repairs.finite(radiance(film, &mut sampler, &mut rays)));
-                    }
-                    pixel.finish()
-                    // ANCHOR_END: pixel_samples
-                })
-                .collect();
-            bar.inc(1);
-            Row {
-                pixels: row,
-                rays,
-                repairs,
+            for (x, (mean, variance)) in (0..width).zip(means.iter_mut().zip(variances)) {
+                // ANCHOR: pixel_samples
+                sampler.start_pixel(x, y);
+                let mut pixel = PixelAccumulator::default();
+                let corner = Vec2::new(x as f32, y as f32);
+                for index in 0..settings.spp {
+                    let film = corner + sampler.start_sample(index);
+                    pixel.add(repairs.finite(radiance(film, &mut sampler, &mut rays)));
+                }
+                (*mean, *variance) = pixel.finish();
+                // ANCHOR_END: pixel_samples
             }
+            bar.inc(1);
+            (rays, repairs)
         })
-        .collect();
+        // Counts are integers: their sum does not depend on the order.
+        .reduce(Default::default, |a, b| (a.0 + b.0, a.1 + b.1));
     bar.finish_and_clear();
-
-    let mut rays = RayCounts::default();
-    let mut repairs = SampleRepairs::default();
-    let mut pixels = Vec::with_capacity((width * height) as usize);
-    let mut variance = Vec::with_capacity((width * height) as usize);
-    for row in rows {
-        rays += row.rays;
-        repairs += row.repairs;
-        for (mean, var) in row.pixels {
-            pixels.push(mean);
-            variance.push(var);
-        }
-    }
-    Render {
-        film: Film {
-            width,
-            height,
-            pixels,
-            variance,
-        },
+    Ok(Render {
+        film,
         rays,
         repairs,
         sample_counts: None,
-    }
+    })
 }
 // ANCHOR_END: render_loop
 
-/// One row of the image as its worker finished it.
-struct Row {
-    /// Each pixel's mean and the variance of that mean.
-    pixels: Vec<(Vec3A, Vec3A)>,
-    /// The rays the row cast.
-    rays: RayCounts,
-    /// The samples the film repaired.
-    repairs: SampleRepairs,
-}
 
 fn progress_bar(rows: u64, progress: Progress) -> ProgressBar {
     if progress == Progress::Quiet {

@@ -19,6 +19,7 @@ mod bad_input_limits;
 mod chain;
 mod interrupted_write;
 mod materials;
+mod out_of_memory;
 mod physics;
 mod point_light_direction;
 mod ray_counts;
