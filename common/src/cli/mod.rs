@@ -261,10 +261,19 @@ where
 {
     // Check everything that can be checked before spending time rendering.
     outputs::check_outputs(&args.output, args.variance.as_deref(), &[&args.scene])?;
-    let scene = Scene::load_with_sampler(&args.scene, chapter.defaults.sampler)
+    let source = Scene::read_source(&args.scene).map_err(|e| e.to_string())?;
+    let scene = Scene::parse_with_sampler(&source, &args.scene, chapter.defaults.sampler)
         .map_err(|e| e.to_string())?;
-    check_chapter(chapter, &scene)
-        .map_err(|message| format!("{}: {message}", args.scene.display()))?;
+    // A scene of a later chapter is refused at the key that makes it one.
+    check_chapter(chapter, &scene).map_err(|message| {
+        let feature = scene.feature_beyond(chapter.number);
+        match feature {
+            Some(feature) => feature
+                .error_at_first_use(&args.scene, &source, message)
+                .to_string(),
+            None => format!("{}: {message}", args.scene.display()),
+        }
+    })?;
     let textures: Vec<&std::path::Path> = scene.texture_files.iter().map(|p| p.as_path()).collect();
     outputs::check_outputs(&args.output, args.variance.as_deref(), &textures)?;
     let settings = final_settings(args, &scene, flags, chapter.defaults)?;

@@ -127,7 +127,6 @@ where
 }
 // ANCHOR_END: render_loop
 
-
 fn progress_bar(rows: u64, progress: Progress) -> ProgressBar {
     if progress == Progress::Quiet {
         return ProgressBar::hidden();

@@ -7,8 +7,9 @@
 //! shared command line ([`crate::cli`]) refuses a scene whose
 //! [`Scene::required_chapter`] is beyond the binary's chapter.
 
-use super::Scene;
+use super::{Scene, SceneError, locate};
 use std::fmt;
+use std::path::Path;
 
 /// An effect a scene uses that chapter 1 cannot render.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -42,6 +43,24 @@ impl SceneFeature {
             SceneFeature::RoughReflection => "rough-reflection",
             SceneFeature::DepthOfField => "depth-of-field",
             SceneFeature::Motion => "motion-blur",
+        }
+    }
+}
+
+impl SceneFeature {
+    /// `message` about this feature in the scene file at `path`, whose
+    /// text is `source`: placed at the first key that asks for the feature
+    /// (a finite `mirror_exponent`, a `velocity`, ...), or at the whole
+    /// file if none is found.
+    pub fn error_at_first_use(
+        self,
+        path: &Path,
+        source: &str,
+        message: impl Into<String>,
+    ) -> SceneError {
+        match locate::feature_span(source, self) {
+            Some(span) => SceneError::at(path, source, Some(span), message),
+            None => SceneError::whole_file(path, message),
         }
     }
 }

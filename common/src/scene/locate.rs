@@ -14,6 +14,7 @@
 //! too, and a dotted path (`image.path`) says which one. Whatever is not
 //! found falls back to the table, as before.
 
+use super::SceneFeature;
 use std::ops::Range;
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
@@ -91,6 +92,93 @@ pub fn field_span(source: &str, table: Range<usize>, field: &str) -> Option<Rang
     })
 }
 
+/// Where the scene file first asks for `feature`: the key that makes it
+/// need a later chapter (the first finite `mirror_exponent` or
+/// `transmission_exponent`, the lens's `aperture_radius` or `screen_lens`,
+/// the first non-zero `velocity`, the `rectangle_lights` header), for the
+/// message of a chapter that cannot render it. `None` if the source does
+/// not parse or holds no such key.
+pub fn feature_span(source: &str, feature: SceneFeature) -> Option<Range<usize>> {
+    let document = DeTable::parse(source).ok()?;
+    let root = document.get_ref();
+    let tables_in = |key: &str| -> Vec<&DeTable<'_>> {
+        match root.get(key).map(|value| value.get_ref()) {
+            Some(DeValue::Table(table)) => table
+                .values()
+                .filter_map(|value| match value.get_ref() {
+                    DeValue::Table(inner) => Some(inner),
+                    _ => None,
+                })
+                .collect(),
+            Some(DeValue::Array(items)) => items
+                .iter()
+                .filter_map(|item| match item.get_ref() {
+                    DeValue::Table(inner) => Some(inner),
+                    _ => None,
+                })
+                .collect(),
+            _ => Vec::new(),
+        }
+    };
+    // The first key, in the file, among `fields` of `tables` whose value
+    // `needs` the feature.
+    let first_key =
+        |tables: Vec<&DeTable<'_>>, fields: &[&str], needs: &dyn Fn(&DeValue) -> bool| {
+            tables
+                .into_iter()
+                .flat_map(|table| table.iter())
+                .filter(|(key, value)| {
+                    fields.contains(&key.get_ref().as_ref()) && needs(value.get_ref())
+                })
+                .map(|(key, _)| key.span())
+                .min_by_key(|span| span.start)
+        };
+    match feature {
+        SceneFeature::RectangleLights => root
+            .iter()
+            .find(|(key, _)| key.get_ref().as_ref() == "rectangle_lights")
+            .map(|(key, _)| key.span()),
+        SceneFeature::RoughReflection => first_key(
+            tables_in("materials"),
+            &["mirror_exponent", "transmission_exponent"],
+            &|value| number(value).is_some_and(f64::is_finite),
+        ),
+        SceneFeature::DepthOfField => {
+            let camera = match root.get("camera").map(|value| value.get_ref()) {
+                Some(DeValue::Table(table)) => vec![table],
+                _ => Vec::new(),
+            };
+            first_key(camera, &["aperture_radius", "screen_lens"], &|_| true)
+        }
+        SceneFeature::Motion => {
+            let shapes = ["spheres", "planes", "rectangles", "triangles"]
+                .into_iter()
+                .flat_map(tables_in)
+                .collect();
+            first_key(shapes, &["velocity"], &|value| match value {
+                DeValue::Array(items) => items
+                    .iter()
+                    .any(|item| number(item.get_ref()).is_some_and(|x| x != 0.0)),
+                _ => false,
+            })
+        }
+    }
+}
+
+/// A TOML number's value, if `value` is one.
+fn number(value: &DeValue) -> Option<f64> {
+    match value {
+        DeValue::Integer(integer) => {
+            let digits = integer.as_str().replace('_', "");
+            i64::from_str_radix(&digits, integer.radix())
+                .ok()
+                .map(|n| n as f64)
+        }
+        DeValue::Float(float) => float.as_str().replace('_', "").parse().ok(),
+        _ => None,
+    }
+}
+
 /// The field an error message is about: its first backquoted name (`` `radius`
 /// must be positive ``), else its first word if that reads as a field name
 /// (`width must be between ...`).
@@ -148,6 +236,40 @@ mod tests {
     fn an_unknown_name_is_found_as_the_value_that_names_it() {
         let span = field_span(SOURCE, header("[[triangles]]", 0), "stone").unwrap();
         assert_eq!(&SOURCE[span], "\"stone\"");
+    }
+
+    #[test]
+    fn each_later_chapters_feature_is_found_at_the_key_that_asks_for_it() {
+        let source = "[camera]\neye = [0, 1, -5]\naperture_radius = 0.1\n\
+                      [materials.a]\nmirror_exponent = inf\n\
+                      [materials.b]\nmirror = 1\ntransmission_exponent = 1_000\n\
+                      [[spheres]]\nvelocity = [0, 0.0, -0]\n\
+                      [[spheres]]\nvelocity = [0, 1e-3, 0]\n\
+                      [[rectangle_lights]]\ncorner = [0, 0, 0]\n";
+        let found = |feature| {
+            let span = feature_span(source, feature).expect("found");
+            (&source[span.clone()], span.start)
+        };
+        assert_eq!(
+            found(SceneFeature::DepthOfField),
+            ("aperture_radius", source.find("aperture_radius").unwrap())
+        );
+        // Not the infinite exponent, which is a perfect mirror.
+        assert_eq!(
+            found(SceneFeature::RoughReflection),
+            (
+                "transmission_exponent",
+                source.find("transmission").unwrap()
+            )
+        );
+        // Not the first sphere's velocity, which is zero.
+        assert_eq!(
+            found(SceneFeature::Motion),
+            ("velocity", source.rfind("velocity").unwrap())
+        );
+        assert_eq!(found(SceneFeature::RectangleLights).0, "rectangle_lights");
+        assert_eq!(feature_span("[camera]\n", SceneFeature::Motion), None);
+        assert_eq!(feature_span("[camera", SceneFeature::Motion), None);
     }
 
     #[test]

@@ -180,6 +180,13 @@ impl Scene {
         path: &Path,
         default_sampler: SamplerKind,
     ) -> Result<Self, SceneError> {
+        Self::parse_with_sampler(&Self::read_source(path)?, path, default_sampler)
+    }
+
+    /// The text of the scene file at `path`, read with every check of
+    /// [`Scene::load`] (its size, UTF-8, a pipe nothing writes to), for a
+    /// caller that keeps the text to place later messages in it.
+    pub fn read_source(path: &Path) -> Result<String, SceneError> {
         let file = crate::input_file::open_for_reading(path).map_err(|e| {
             SceneError::whole_file(path, format!("cannot read the scene file: {e}"))
         })?;
@@ -195,7 +202,7 @@ impl Scene {
                  (start the program writing to a named pipe before the render)",
             ));
         }
-        Self::parse_with_sampler(&source, path, default_sampler)
+        Ok(source)
     }
 
     /// Parses and builds a scene from TOML text; `path` names it in errors

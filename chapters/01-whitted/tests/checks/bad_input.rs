@@ -58,9 +58,25 @@ const ROWS: &[Row] = &[
              edge_v = [0, 0, 2]\nradiance = 5\n"
         )),
         stderr: &[
-            "SCENE: the scene has rectangle lights",
+            "SCENE:15:3: the scene has rectangle lights",
+            "15 | [[rectangle_lights]]",
             "chapter 2",
             "cargo run --release -p soft-shadows",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "rough_mirror_needs_chapter_3",
+        scene: Some(concat!(
+            valid!(),
+            "[materials.rough]\nmirror = 1\nmirror_exponent = inf\n\
+             [materials.rougher]\nmirror = 1\nmirror_exponent = 50\n"
+        )),
+        // At the finite exponent: an infinite one is a perfect mirror.
+        stderr: &[
+            ": the scene has rough reflection",
+            "| mirror_exponent = 50",
+            "cargo run --release -p rough-reflection",
         ],
         ..DEFAULT
     },
@@ -68,7 +84,8 @@ const ROWS: &[Row] = &[
         name: "lens_needs_chapter_4",
         scene: Some(concat!(valid!(), "aperture_radius = 0.1\n")),
         stderr: &[
-            "SCENE: the scene has depth of field",
+            "SCENE:15:1: the scene has depth of field",
+            "15 | aperture_radius = 0.1",
             "chapter 4",
             "cargo run --release -p depth-of-field",
         ],
@@ -83,7 +100,8 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE: the scene has motion blur",
+            "SCENE:7:1: the scene has motion blur",
+            "7 | velocity = [1, 0, 0]",
             "chapter 5",
             "cargo run --release -p motion-blur",
         ],
@@ -233,7 +251,8 @@ const ROWS: &[Row] = &[
     Row {
         name: "control_characters_in_the_output_path",
         args: &["SCENE", "-o", "DIR/\u{1b}[2J/out.png", "--quiet"],
-        stderr: &["the folder DIR/\\u{1b}[2J does not exist"],
+        // DIR itself is shortened, as every long part of an output path is.
+        stderr: &["/\\u{1b}[2J does not exist"],
         ..DEFAULT
     },
     // --- TOML syntax.
