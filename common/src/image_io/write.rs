@@ -214,8 +214,18 @@ pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> 
         }
         ImageFormat::Exr => {
             use exr::prelude::{ReadChannels, ReadLayers, read};
+            // Opened without waiting, as every input is (`input_file`), and
+            // a pipe refused: EXR is read by seeking, which a pipe cannot.
+            let open = || {
+                let file =
+                    crate::input_file::open_for_reading(path).map_err(|e| fail(e.to_string()))?;
+                if crate::input_file::is_pipe(&file) {
+                    return Err(fail("it is a pipe; an EXR image must be a file".into()));
+                }
+                Ok(std::io::BufReader::new(file))
+            };
             // The header first: its size bounds what the pixels will take.
-            let meta = exr::meta::MetaData::read_from_file(path, false)
+            let meta = exr::meta::MetaData::read_from_buffered(open()?, false)
                 .map_err(|e| fail(e.to_string()))?;
             let header = meta
                 .headers
@@ -241,7 +251,7 @@ pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> 
                 )
                 .first_valid_layer()
                 .all_attributes()
-                .from_file(path)
+                .from_buffered(open()?)
                 .map_err(|e| fail(e.to_string()))?;
             let size = image.layer_data.size;
             let (_, pixels) = image.layer_data.channel_data.pixels;
@@ -253,6 +263,26 @@ pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[cfg(unix)]
+    #[test]
+    fn an_exr_that_is_a_named_pipe_is_refused_without_waiting() {
+        let dir = std::env::temp_dir().join(format!("drt-exr-fifo-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let fifo = dir.join("nobody-writes.exr");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        assert!(made.is_ok_and(|status| status.success()), "mkfifo");
+        // On a thread, so that a regression fails instead of hanging.
+        let (sender, receiver) = std::sync::mpsc::channel();
+        let path = fifo.clone();
+        std::thread::spawn(move || sender.send(read_linear_image(&path).map(|_| ())));
+        let result = receiver.recv_timeout(std::time::Duration::from_secs(10));
+        let _ = std::fs::remove_dir_all(&dir);
+        let message = result
+            .expect("read_linear_image waited on the pipe")
+            .unwrap_err();
+        assert!(message.contains("it is a pipe"), "{message}");
+    }
 
     #[test]
     fn threads_writing_one_path_at_once_each_succeed() {
