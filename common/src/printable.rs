@@ -1,5 +1,5 @@
-//! Text from a scene file or the command line, made safe to print
-//! (chapter 1).
+//! Text from a scene file or the command line, made safe and short to
+//! print (chapter 1).
 //!
 //! Messages echo what the user wrote: a line of the scene, a name, a path.
 //! Printed raw, a control character in it is an instruction to the
@@ -9,7 +9,9 @@
 //! what is shown without being seen ("Trojan Source", Boucher and Anderson
 //! 2021). So every message shows them escaped, as Rust writes them
 //! (`\u{1b}`, `\t`), and the caret under an excerpt counts the escapes'
-//! width ([`crate::scene::SceneError`]).
+//! width ([`crate::scene::SceneError`]). And a name or a path is echoed
+//! cut to [`MAX_ECHOED_CHARS`] per part, so that a 100 000-character key or
+//! a 255-byte file name gives a message of a few lines.
 
 use std::borrow::Cow;
 use std::fmt::Write;
@@ -36,6 +38,32 @@ pub fn printable(text: &str) -> Cow<'_, str> {
 /// separate a message's own lines.
 pub fn printable_lines(text: &str) -> Cow<'_, str> {
     escape(text, true)
+}
+
+/// The most characters of a user's name echoed in a message.
+pub const MAX_ECHOED_CHARS: usize = 60;
+
+/// `name`, cut to [`MAX_ECHOED_CHARS`] with an ellipsis and escaped
+/// ([`printable`]): a quoted TOML key or string may hold any character.
+pub fn shortened(name: &str) -> String {
+    if name.chars().count() <= MAX_ECHOED_CHARS {
+        printable(name).into_owned()
+    } else {
+        let head: String = name.chars().take(MAX_ECHOED_CHARS).collect();
+        format!("{}...", printable(&head))
+    }
+}
+
+/// `path` for a message, each of its components cut to
+/// [`MAX_ECHOED_CHARS`] with an ellipsis, as [`shortened`] cuts a name: a
+/// file name may be 255 bytes long, and a path 4096.
+pub fn shortened_path(path: &std::path::Path) -> String {
+    let text = path.display().to_string();
+    let parts: Vec<String> = text
+        .split(std::path::MAIN_SEPARATOR)
+        .map(shortened)
+        .collect();
+    parts.join(std::path::MAIN_SEPARATOR_STR)
 }
 
 /// A path as [`printable`] text.

@@ -23,7 +23,7 @@ pub use summary::{Strategy, Summary};
 use crate::image_io::write_linear_image;
 use crate::render::{Progress, Render, RenderSettings, SamplingDefaults};
 use crate::sampling::SamplerKind;
-use crate::scene::Scene;
+use crate::scene::{Scene, SceneFeature};
 use clap::{CommandFactory, FromArgMatches, Parser};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -212,16 +212,21 @@ where
 pub fn check_chapter(chapter: Chapter, scene: &Scene) -> Result<(), String> {
     match scene.feature_beyond(chapter.number) {
         None => Ok(()),
-        Some(feature) => Err(format!(
-            "the scene has {feature}, an effect of chapter {number}, which chapter {this} \
-             (`{binary}`) cannot render; render it with chapter {number}'s binary: \
-             cargo run --release -p {later} -- SCENE",
-            number = feature.chapter(),
-            this = chapter.number,
-            binary = chapter.binary,
-            later = feature.binary(),
-        )),
+        Some(feature) => Err(chapter_refusal(chapter, feature)),
     }
+}
+
+/// Why `chapter` cannot render a scene with `feature`, and which binary can.
+fn chapter_refusal(chapter: Chapter, feature: SceneFeature) -> String {
+    format!(
+        "the scene has {feature}, an effect of chapter {number}, which chapter {this} \
+         (`{binary}`) cannot render; render it with chapter {number}'s binary: \
+         cargo run --release -p {later} -- SCENE",
+        number = feature.chapter(),
+        this = chapter.number,
+        binary = chapter.binary,
+        later = feature.binary(),
+    )
 }
 
 /// The settings a render runs with, checked. In order of precedence: the
@@ -265,15 +270,12 @@ where
     let scene = Scene::parse_with_sampler(&source, &args.scene, chapter.defaults.sampler)
         .map_err(|e| e.to_string())?;
     // A scene of a later chapter is refused at the key that makes it one.
-    check_chapter(chapter, &scene).map_err(|message| {
-        let feature = scene.feature_beyond(chapter.number);
-        match feature {
-            Some(feature) => feature
-                .error_at_first_use(&args.scene, &source, message)
-                .to_string(),
-            None => format!("{}: {message}", args.scene.display()),
-        }
-    })?;
+    if let Some(feature) = scene.feature_beyond(chapter.number) {
+        let message = chapter_refusal(chapter, feature);
+        return Err(feature
+            .error_at_first_use(&args.scene, &source, message)
+            .to_string());
+    }
     let textures: Vec<&std::path::Path> = scene.texture_files.iter().map(|p| p.as_path()).collect();
     outputs::check_outputs(&args.output, args.variance.as_deref(), &textures)?;
     let settings = final_settings(args, &scene, flags, chapter.defaults)?;

@@ -8,7 +8,7 @@
 //! not exist yet is resolved through its folder.
 
 use crate::image_io::{ImageFormat, check_can_write};
-use crate::scene::shortened_path;
+use crate::printable::shortened_path;
 use std::path::{Path, PathBuf};
 
 /// The absolute, symlink-free path `path` names, or would name once

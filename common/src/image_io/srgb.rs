@@ -100,7 +100,7 @@ mod tests {
         }
     }
 
-    /// Every `stride`-th float from -2 to 2 (default 4096: about 260 000 of
+    /// Every `stride`-th float from -2 to 2 (default 4096: about 520 000 of
     /// them); `SRGB_STRIDE=1` checks all 2.1e9 of them, in about a minute at
     /// `--release`:
     /// `SRGB_STRIDE=1 cargo test --release -p common --lib srgb`.

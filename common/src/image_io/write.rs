@@ -2,7 +2,7 @@
 
 use super::srgb::{linear_to_srgb8, srgb8_pixels_to_linear};
 use crate::math::Vec3A;
-use crate::scene::shortened_path;
+use crate::printable::shortened_path;
 use std::fs;
 use std::io::{BufWriter, Cursor, Seek, Write};
 use std::path::{Path, PathBuf};

@@ -9,13 +9,13 @@
 use super::checks::*;
 use super::description::*;
 use super::locate;
-use super::messages::shortened;
 use super::motion::{AnyShape, Shutter, place};
 use super::{CameraPose, Primitive, Scene, SceneError};
 use crate::camera::{Lens, ScreenLens, ThinLens};
 use crate::light::{PointLight, RectangleLight};
 use crate::material::{FresnelModel, Material, MaterialId, TextureId};
 use crate::math::Vec3A;
+use crate::printable::shortened;
 use crate::render::{GlossSettings, MotionSettings, RenderSettings, SoftShadowSettings};
 use crate::sampling::{SamplerKind, SamplerOverrides};
 use crate::shapes::{Plane, Rectangle, Sphere, Triangle};

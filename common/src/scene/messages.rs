@@ -10,11 +10,9 @@
 //! model. Every name echoed is escaped, since a quoted TOML key or string
 //! may spell a control character (`"\u001b[2J"`).
 
-use crate::printable::printable;
+use crate::printable::{MAX_ECHOED_CHARS, printable, shortened};
 use std::ops::Range;
 
-/// The most characters of a user's name echoed in a message.
-pub const MAX_ECHOED_CHARS: usize = 60;
 /// The most names suggested for an unknown one.
 const MAX_SUGGESTIONS: usize = 3;
 /// Up to this many defined names, all of them are listed.
@@ -29,29 +27,6 @@ pub fn quoted(name: &str) -> String {
     } else {
         format!("`{}` ({count} characters)", shortened(name))
     }
-}
-
-/// `name`, cut to [`MAX_ECHOED_CHARS`] with an ellipsis and escaped
-/// ([`printable`]): a quoted TOML key or string may hold any character.
-pub fn shortened(name: &str) -> String {
-    if name.chars().count() <= MAX_ECHOED_CHARS {
-        printable(name).into_owned()
-    } else {
-        let head: String = name.chars().take(MAX_ECHOED_CHARS).collect();
-        format!("{}...", printable(&head))
-    }
-}
-
-/// `path` for a message, each of its components cut to
-/// [`MAX_ECHOED_CHARS`] with an ellipsis, as [`shortened`] cuts a name: a
-/// file name may be 255 bytes long, and a path 4096.
-pub fn shortened_path(path: &std::path::Path) -> String {
-    let text = path.display().to_string();
-    let parts: Vec<String> = text
-        .split(std::path::MAIN_SEPARATOR)
-        .map(shortened)
-        .collect();
-    parts.join(std::path::MAIN_SEPARATOR_STR)
 }
 
 /// What to say about an unknown `name` among the `known` ones: all of them

@@ -21,10 +21,10 @@ pub mod motion;
 mod tests;
 mod values;
 
+pub use crate::printable::MAX_ECHOED_CHARS;
 pub use accelerated::Acceleration;
 pub use error::SceneError;
 pub use features::SceneFeature;
-pub use messages::{MAX_ECHOED_CHARS, shortened_path};
 pub use motion::{AnyShape, Moving, Shutter};
 
 use crate::camera::Camera;
