@@ -9,6 +9,7 @@
 //! the scene: see there for why a sample can need it.
 
 use crate::math::Vec3A;
+use crate::memory;
 use glam::DVec3;
 
 // ANCHOR: sample_repairs
@@ -223,20 +224,13 @@ impl Film {
     /// a failed `vec!` aborts the program rather than saying so.
     pub fn try_black(width: u32, height: u32) -> Result<Self, String> {
         let count = width as usize * height as usize;
-        let (mut pixels, mut variance) = (Vec::new(), Vec::new());
-        // Both reserved before either is filled: a refusal comes at once.
-        pixels
-            .try_reserve_exact(count)
-            .and_then(|()| variance.try_reserve_exact(count))
-            .map_err(|_| {
-                format!(
-                    "cannot allocate the film of {width}x{height} pixels: it takes {} MiB for \
-                     the means and the variances, and the system refused the memory",
-                    (2 * count * std::mem::size_of::<Vec3A>()) >> 20
-                )
-            })?;
-        pixels.resize(count, Vec3A::ZERO);
-        variance.resize(count, Vec3A::ZERO);
+        // The message gives what the film takes in all, means and variances.
+        let refused = |_| {
+            let bytes = 2 * count as u64 * std::mem::size_of::<Vec3A>() as u64;
+            memory::refusal(&format!("the film of {width}x{height} pixels"), bytes)
+        };
+        let pixels = memory::try_filled(count, Vec3A::ZERO).map_err(refused)?;
+        let variance = memory::try_filled(count, Vec3A::ZERO).map_err(refused)?;
         Ok(Self {
             width,
             height,

@@ -16,6 +16,7 @@ pub mod input_file;
 pub mod light;
 pub mod material;
 pub mod math;
+pub mod memory;
 pub mod optics;
 pub mod printable;
 pub mod ray;
@@ -25,3 +26,8 @@ pub mod scene;
 pub mod shapes;
 pub mod stats;
 pub mod texture;
+
+/// Every program built on this crate reports memory the system refuses
+/// instead of aborting (see [`memory`]).
+#[global_allocator]
+static ALLOCATOR: memory::RefusalReporting = memory::RefusalReporting;

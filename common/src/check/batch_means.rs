@@ -20,6 +20,7 @@
 
 use crate::film::Film;
 use crate::math::Vec3A;
+use crate::memory;
 use crate::render::RenderSettings;
 use glam::DVec3;
 
@@ -44,33 +45,51 @@ pub fn batch_seed(seed: u64, batch: u32) -> u64 {
 /// of the batch images, with the variance of that average estimated from
 /// the spread of the batch means: honest for any sampler.
 ///
-/// A chapter's binary can offer it for `--variance` in a few lines:
+/// A chapter's test can use it in a few lines:
 /// `render_in_batches(&settings, BATCHES, |batch| render(&scene, batch, Progress::Quiet).film)`.
 pub fn render_in_batches(
     settings: &RenderSettings,
     batches: u32,
     mut render_batch: impl FnMut(&RenderSettings) -> Film,
 ) -> Film {
+    try_render_in_batches(settings, batches, |batch| Ok(render_batch(batch)))
+        .unwrap_or_else(|message| panic!("{message}"))
+}
+
+/// [`render_in_batches`] for a batch render that can fail (a chapter
+/// refusing its flags, a film the system will not grant), returning its
+/// first failure; `--variance` renders this way. The running means and
+/// the image they end in are asked for before the first batch, so that a
+/// render that cannot have their memory is refused before any work.
+pub fn try_render_in_batches(
+    settings: &RenderSettings,
+    batches: u32,
+    mut render_batch: impl FnMut(&RenderSettings) -> Result<Film, String>,
+) -> Result<Film, String> {
     assert!(batches >= 2, "batch means need at least two batches");
-    let mut mean: Vec<DVec3> = Vec::new();
-    let mut squared_deviations: Vec<DVec3> = Vec::new();
-    let (mut width, mut height) = (settings.width, settings.height);
+    let (width, height) = (settings.width, settings.height);
+    let count = width as usize * height as usize;
+    let refused = |_| {
+        let bytes = count as u64 * (2 * std::mem::size_of::<DVec3>()) as u64;
+        memory::refusal(
+            &format!("the batch means of {width}x{height} pixels"),
+            bytes,
+        )
+    };
+    let mut mean = memory::try_filled(count, DVec3::ZERO).map_err(refused)?;
+    let mut squared_deviations = memory::try_filled(count, DVec3::ZERO).map_err(refused)?;
+    let mut image = Film::try_black(width, height)?;
     for batch in 0..batches {
         let batch_settings = RenderSettings {
             spp: (settings.spp / batches).max(1),
             seed: batch_seed(settings.seed, batch),
             ..*settings
         };
-        let film = render_batch(&batch_settings);
-        if batch == 0 {
-            (width, height) = (film.width, film.height);
-            mean = vec![DVec3::ZERO; film.pixels.len()];
-            squared_deviations = mean.clone();
-        }
+        let film = render_batch(&batch_settings)?;
         assert_eq!(
-            film.pixels.len(),
-            mean.len(),
-            "every batch has the same size"
+            (film.width, film.height),
+            (width, height),
+            "every batch has the render's size"
         );
         // Welford's update, per pixel, in f64 (as in `film`).
         let count = f64::from(batch + 1);
@@ -86,33 +105,25 @@ pub fn render_in_batches(
         }
     }
     let b = f64::from(batches);
-    let pixels = mean.iter().map(|m| Vec3A::from(m.as_vec3())).collect();
-    let variance = squared_deviations
-        .iter()
-        .zip(&mean)
-        .map(|(s, m)| {
-            let variance = *s / (b - 1.0) / b;
-            // Saturate where the mean is finite, as the film does.
-            let saturate = |v: f64, m: f64| {
-                if m.is_finite() {
-                    v.min(f32::MAX as f64)
-                } else {
-                    v
-                }
-            };
-            Vec3A::new(
-                saturate(variance.x, m.x) as f32,
-                saturate(variance.y, m.y) as f32,
-                saturate(variance.z, m.z) as f32,
-            )
-        })
-        .collect();
-    Film {
-        width,
-        height,
-        pixels,
-        variance,
+    // Saturate where the mean is finite, as the film does.
+    let saturate = |v: f64, m: f64| {
+        if m.is_finite() {
+            v.min(f32::MAX as f64)
+        } else {
+            v
+        }
+    };
+    let pixels = image.pixels.iter_mut().zip(&mut image.variance);
+    for ((pixel, variance), (m, s)) in pixels.zip(mean.iter().zip(&squared_deviations)) {
+        *pixel = Vec3A::from(m.as_vec3());
+        let v = *s / (b - 1.0) / b;
+        *variance = Vec3A::new(
+            saturate(v.x, m.x) as f32,
+            saturate(v.y, m.y) as f32,
+            saturate(v.z, m.z) as f32,
+        );
     }
+    Ok(image)
 }
 
 #[cfg(test)]

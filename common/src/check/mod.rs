@@ -21,7 +21,7 @@ mod reference;
 mod settings;
 mod snapshot;
 
-pub use batch_means::{BATCHES, batch_seed, render_in_batches};
+pub use batch_means::{BATCHES, batch_seed, render_in_batches, try_render_in_batches};
 pub use chapter_binary::{parse_flags, run_tiny_render};
 pub use random_spheres::{random_spheres, rays_into_cube};
 pub use reference::{

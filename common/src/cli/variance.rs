@@ -6,8 +6,8 @@
 //! would let real bias through. The spread of the means of 16 independently
 //! seeded batches is honest for every sampler.
 
-use crate::check::{BATCHES, render_in_batches};
-use crate::film::{Film, SampleRepairs};
+use crate::check::{BATCHES, try_render_in_batches};
+use crate::film::SampleRepairs;
 use crate::render::{Progress, RayCounts, Render, RenderSettings};
 use crate::scene::Scene;
 
@@ -46,29 +46,18 @@ where
 {
     let mut rays = RayCounts::default();
     let mut repairs = SampleRepairs::default();
-    let mut refused = None;
-    let film = render_in_batches(settings, BATCHES, |batch| {
-        match render(scene, batch, Progress::Quiet) {
-            Ok(render) => {
-                rays += render.rays;
-                repairs += render.repairs;
-                render.film
-            }
-            Err(message) => {
-                // The chapter refused its flags: no batch renders, and the
-                // message is returned below.
-                refused.get_or_insert(message);
-                Film::black(batch.width, batch.height)
-            }
-        }
-    });
-    match refused {
-        Some(message) => Err(message),
-        None => Ok(Render {
-            film,
-            rays,
-            repairs,
-            sample_counts: None,
-        }),
-    }
+    // The first batch's failure (the chapter refusing its flags, a film
+    // the system will not grant) ends the render with its message.
+    let film = try_render_in_batches(settings, BATCHES, |batch| {
+        let render = render(scene, batch, Progress::Quiet)?;
+        rays += render.rays;
+        repairs += render.repairs;
+        Ok(render.film)
+    })?;
+    Ok(Render {
+        film,
+        rays,
+        repairs,
+        sample_counts: None,
+    })
 }

@@ -15,6 +15,7 @@ mod write;
 pub use srgb::{
     linear_to_srgb, linear_to_srgb8, srgb_to_linear, srgb8_pixels_to_linear, srgb8_to_linear_rgb,
 };
+pub use temporary::remove_temporary_files;
 pub use write::{
     ImageFormat, MAX_READ_PIXELS, check_can_write, encode_linear_image, read_linear_image,
     write_atomically, write_linear_image,

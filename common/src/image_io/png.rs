@@ -14,7 +14,7 @@ use std::path::Path;
 
 /// Encodes `rgb` (three sRGB bytes a pixel, row-major, top row first) as a
 /// PNG into `writer`, with the settings the `image` crate uses by default
-/// (balanced compression, adaptive filtering), so files keep their bytes.
+/// (balanced compression, adaptive filtering).
 pub fn encode_rgb8_png(
     writer: impl Write,
     width: u32,
@@ -24,6 +24,27 @@ pub fn encode_rgb8_png(
     if rgb.len() as u64 != 3 * u64::from(width) * u64::from(height) {
         return Err("pixel count does not match the size".into());
     }
+    let row_bytes = 3 * width as usize;
+    encode_rgb8_png_by_rows(writer, width, height, |y, row| {
+        row.copy_from_slice(&rgb[y * row_bytes..(y + 1) * row_bytes]);
+    })
+}
+
+/// The bytes of compressed image data the encoder keeps before writing
+/// them out as one `IDAT` chunk.
+const CHUNK_BYTES: usize = 1 << 18;
+
+/// [`encode_rgb8_png`], with each row's bytes written into the buffer by
+/// `fill_row(y, row)`: the image is compressed as its rows are made, so
+/// writing it takes a row's memory and a chunk's, not a copy of the image
+/// (192 MiB at 8192 x 8192) and its compressed form, which the `png`
+/// crate's whole-image `write_image_data` would both hold.
+pub fn encode_rgb8_png_by_rows(
+    writer: impl Write,
+    width: u32,
+    height: u32,
+    mut fill_row: impl FnMut(usize, &mut [u8]),
+) -> Result<(), String> {
     let fail = |e: png::EncodingError| format!("cannot encode the image: {e}");
     let mut encoder = png::Encoder::new(writer, width, height);
     encoder.set_color(png::ColorType::Rgb);
@@ -31,7 +52,15 @@ pub fn encode_rgb8_png(
     encoder.set_compression(png::Compression::Balanced);
     encoder.set_filter(png::Filter::Adaptive);
     let mut png = encoder.write_header().map_err(fail)?;
-    png.write_image_data(rgb).map_err(fail)?;
+    let mut stream = png.stream_writer_with_size(CHUNK_BYTES).map_err(fail)?;
+    let mut row = vec![0; 3 * width as usize];
+    for y in 0..height as usize {
+        fill_row(y, &mut row);
+        stream
+            .write_all(&row)
+            .map_err(|e| format!("cannot encode the image: {e}"))?;
+    }
+    stream.finish().map_err(fail)?;
     png.finish().map_err(fail)
 }
 
@@ -66,17 +95,37 @@ pub fn decode_rgb8_png(path: &Path, max_bytes: usize) -> Result<(u32, u32, Vec<u
             "decoding it would take {size} bytes, more than the limit of {max_bytes}"
         ));
     }
-    let mut buffer = vec![0; size];
+    let refused = |refused: crate::memory::Refused| {
+        crate::memory::refusal("its decoded texels", refused.bytes)
+    };
+    let mut buffer = crate::memory::try_filled(size, 0u8).map_err(refused)?;
     let frame = reader.next_frame(&mut buffer).map_err(|e| e.to_string())?;
     buffer.truncate(frame.buffer_size());
     let rgb = match frame.color_type {
         png::ColorType::Rgb => buffer,
-        png::ColorType::Rgba => buffer
-            .chunks_exact(4)
-            .flat_map(|p| [p[0], p[1], p[2]])
-            .collect(),
-        png::ColorType::Grayscale => buffer.iter().flat_map(|&g| [g, g, g]).collect(),
-        png::ColorType::GrayscaleAlpha => buffer.chunks_exact(2).flat_map(|p| [p[0]; 3]).collect(),
+        png::ColorType::Rgba => {
+            // In place: pixel i moves from byte 4i to byte 3i, never ahead
+            // of what is still to be read.
+            let pixels = buffer.len() / 4;
+            for i in 0..pixels {
+                buffer.copy_within(4 * i..4 * i + 3, 3 * i);
+            }
+            buffer.truncate(3 * pixels);
+            buffer
+        }
+        png::ColorType::Grayscale | png::ColorType::GrayscaleAlpha => {
+            let step = if frame.color_type == png::ColorType::Grayscale {
+                1
+            } else {
+                2
+            };
+            let mut rgb =
+                crate::memory::try_filled(3 * (buffer.len() / step), 0u8).map_err(refused)?;
+            for (out, grey) in rgb.chunks_exact_mut(3).zip(buffer.iter().step_by(step)) {
+                out.fill(*grey);
+            }
+            rgb
+        }
         png::ColorType::Indexed => {
             return Err("the palette was not expanded".into());
         }

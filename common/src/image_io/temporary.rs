@@ -10,6 +10,9 @@
 //! signal killed: 128 plus its number (130 for SIGINT, 143 for SIGTERM,
 //! 129 for SIGHUP).
 //!
+//! Memory the system refuses during the write ends the program the same
+//! way (`common::memory`), through [`remove_temporary_files`].
+//!
 //! The signals arrive on a thread of their own (signal-hook's iterator,
 //! started with the first temporary file), so the removal is ordinary
 //! code rather than a signal handler. The list is locked only to add or
@@ -80,4 +83,16 @@ fn listen_for_signals() {
                 }
             });
     });
+}
+
+/// Removes every temporary file that exists now, for a program about to
+/// exit in the middle of a write (the system refused it memory). The list
+/// is skipped if it is locked: the thread holding it may be the very one
+/// whose request was refused, in `list`, before its file was created.
+pub fn remove_temporary_files() {
+    if let Ok(mut temporaries) = TEMPORARIES.try_lock() {
+        for path in temporaries.drain(..) {
+            let _ = std::fs::remove_file(path);
+        }
+    }
 }

@@ -113,9 +113,10 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
 }
 
 /// Encodes a linear RGB image (row-major, top row first) in `format` into
-/// `writer`. The EXR is written straight from `pixels` by the exr crate,
-/// without a flat copy of the image, so a render's largest images cost no
-/// more memory to write than they hold.
+/// `writer`. Neither format makes a flat copy of the image: the EXR is
+/// written straight from `pixels` by the exr crate, and the PNG is
+/// converted to sRGB a row at a time as it is compressed, so a render's
+/// largest images cost no more memory to write than they hold.
 fn encode_into<W: Write + Seek>(
     writer: &mut W,
     width: u32,
@@ -128,11 +129,13 @@ fn encode_into<W: Write + Seek>(
     }
     match format {
         ImageFormat::Png => {
-            let rgb: Vec<u8> = pixels
-                .iter()
-                .flat_map(|p| p.to_array().map(linear_to_srgb8))
-                .collect();
-            super::png::encode_rgb8_png(writer, width, height, &rgb)
+            let row_pixels = width as usize;
+            super::png::encode_rgb8_png_by_rows(writer, width, height, |y, row| {
+                let pixels = &pixels[y * row_pixels..(y + 1) * row_pixels];
+                for (bytes, pixel) in row.chunks_exact_mut(3).zip(pixels) {
+                    bytes.copy_from_slice(&pixel.to_array().map(linear_to_srgb8));
+                }
+            })
         }
         ImageFormat::Exr => {
             use exr::prelude::{Encoding, Image, LineOrder, SpecificChannels, WritableImage};

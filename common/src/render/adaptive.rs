@@ -27,6 +27,7 @@
 use super::{Progress, Render, RenderSettings, progress_bar};
 use crate::film::{Film, Moments, PixelAccumulator, SampleRepairs};
 use crate::math::{Vec2, Vec3A};
+use crate::memory::{self, Refused};
 use crate::render::RayCounts;
 use crate::sampling::{PixelSampler, derive_seed};
 use rayon::prelude::*;
@@ -68,27 +69,29 @@ fn second_pass_counts(
     width: usize,
     total: u64,
     valid: impl Fn(f64) -> u32 + Sync,
+    shares: Shares,
 ) -> Vec<u32> {
+    let Shares {
+        mut weights,
+        mut counts,
+    } = shares;
     let height = pilot.len() / width.max(1);
-    let moments: Vec<Moments> = pilot.iter().map(PixelAccumulator::moments).collect();
-    let scores: Vec<f64> = (0..pilot.len())
-        .into_par_iter()
-        .map(|p| {
-            let (x, y) = ((p % width) as isize, (p / width) as isize);
-            let mut around = Moments::default();
-            for (dx, dy) in NEIGHBOURS {
-                let (nx, ny) = (x + dx, y + dy);
-                if nx >= 0 && ny >= 0 && (nx as usize) < width && (ny as usize) < height {
-                    around += moments[ny as usize * width + nx as usize];
-                }
+    // First each pixel's score, in `weights`.
+    weights.par_iter_mut().enumerate().for_each(|(p, score)| {
+        let (x, y) = ((p % width) as isize, (p / width) as isize);
+        let mut around = Moments::default();
+        for (dx, dy) in NEIGHBOURS {
+            let (nx, ny) = (x + dx, y + dy);
+            if nx >= 0 && ny >= 0 && (nx as usize) < width && (ny as usize) < height {
+                around += pilot[ny as usize * width + nx as usize].moments();
             }
-            around.spread()
-        })
-        .collect();
-    let mean = scores.iter().sum::<f64>() / scores.len().max(1) as f64;
+        }
+        *score = around.spread();
+    });
+    let mean = weights.iter().sum::<f64>() / weights.len().max(1) as f64;
     // All spreads zero (a flat image): the budget evenly.
     let floor = if mean > 0.0 { SCORE_FLOOR * mean } else { 1.0 };
-    let weights: Vec<f64> = scores.iter().map(|score| score + floor).collect();
+    weights.par_iter_mut().for_each(|score| *score += floor);
     let spent_at =
         |scale: f64| -> u64 { weights.par_iter().map(|w| valid(scale * w) as u64).sum() };
     let miss = |spent: u64| spent.abs_diff(total);
@@ -105,7 +108,26 @@ fn second_pass_counts(
             (best_scale, best_spent) = (scale, spent);
         }
     }
-    weights.par_iter().map(|w| valid(best_scale * w)).collect()
+    (counts.par_iter_mut().zip(&weights)).for_each(|(count, w)| *count = valid(best_scale * w));
+    counts
+}
+
+/// The second pass's buffers, one entry per pixel: the weights its shares
+/// follow and the counts they round to. They are asked for with the film,
+/// before the pilot, so that a render that cannot have them is refused
+/// before its first sample.
+struct Shares {
+    weights: Vec<f64>,
+    counts: Vec<u32>,
+}
+
+impl Shares {
+    fn try_new(pixels: usize) -> Result<Self, Refused> {
+        Ok(Self {
+            weights: memory::try_filled(pixels, 0.0)?,
+            counts: memory::try_filled(pixels, 0)?,
+        })
+    }
 }
 // ANCHOR_END: adaptive_counts
 
@@ -223,15 +245,15 @@ where
     // The film and the accumulators first, so that a render that cannot
     // have the memory is refused before any work.
     let mut film = Film::try_black(settings.width, settings.height)?;
-    let mut pixels = Vec::new();
-    pixels.try_reserve_exact(width * height).map_err(|_| {
-        format!(
-            "cannot allocate adaptive sampling's sums for {width}x{height} pixels: they take \
-             {} MiB, and the system refused the memory",
-            (width * height * std::mem::size_of::<PixelAccumulator>()) >> 20
+    let buffers = memory::try_filled(width * height, PixelAccumulator::default())
+        .and_then(|pixels| Ok((pixels, Shares::try_new(width * height)?)));
+    let (mut pixels, shares) = buffers.map_err(|_| {
+        let per_pixel = std::mem::size_of::<PixelAccumulator>() + 8 + 4;
+        memory::refusal(
+            &format!("adaptive sampling's sums and counts for {width}x{height} pixels"),
+            (width * height * per_pixel) as u64,
         )
     })?;
-    pixels.resize(width * height, PixelAccumulator::default());
     let bar = progress_bar(2 * height as u64, progress);
     let pilot = pilot_spp(settings);
     let (mut rays, mut repairs) = add_samples(
@@ -246,9 +268,13 @@ where
     let budget = (settings.spp - pilot) as u64 * (width * height) as u64;
     let max_count = (MAX_SHARE * settings.spp).min(super::MAX_SPP - pilot);
     let rounding = Rounding::of(settings);
-    let counts = second_pass_counts(&pixels, width, budget, |share| {
-        rounding.count(pilot, share, max_count)
-    });
+    let mut counts = second_pass_counts(
+        &pixels,
+        width,
+        budget,
+        |share| rounding.count(pilot, share, max_count),
+        shares,
+    );
     // Sobol points do not depend on the pixel's sample count, so the second
     // pass continues the pilot's sequence: a pixel's samples are then the
     // first points of one scrambled sequence, as well spread as a uniform
@@ -274,11 +300,13 @@ where
     for ((mean, variance), pixel) in film.pixels.iter_mut().zip(&mut film.variance).zip(&pixels) {
         (*mean, *variance) = pixel.finish();
     }
+    // Each pixel's total, pilot included, in place of its second pass's.
+    counts.iter_mut().for_each(|count| *count += pilot);
     Ok(Render {
         film,
         rays,
         repairs,
-        sample_counts: Some(counts.iter().map(|n| pilot + n).collect()),
+        sample_counts: Some(counts),
     })
 }
 // ANCHOR_END: adaptive_render
@@ -338,6 +366,17 @@ mod tests {
     use super::*;
     use crate::sampling::SamplerKind;
 
+    /// [`second_pass_counts`] with buffers of the pilot's size.
+    fn counts_for(
+        pilot: &[PixelAccumulator],
+        width: usize,
+        total: u64,
+        valid: impl Fn(f64) -> u32 + Sync,
+    ) -> Vec<u32> {
+        let shares = Shares::try_new(pilot.len()).expect("a few pixels' buffers");
+        second_pass_counts(pilot, width, total, valid, shares)
+    }
+
     /// A share rounded to the nearest count.
     fn rounded(share: f64) -> u32 {
         share.round() as u32
@@ -355,11 +394,11 @@ mod tests {
     #[test]
     fn a_pixels_count_does_not_depend_on_its_own_samples() {
         let mut pilot = vec![pixel(&[1.0, 1.1]); 5 * 4];
-        let before = second_pass_counts(&pilot, 5, 1000, rounded);
+        let before = counts_for(&pilot, 5, 1000, rounded);
         // Pixel (2, 1) becomes very noisy: its neighbours get more, it does not.
         let centre = 5 + 2;
         pilot[centre] = pixel(&[0.0, 9.0]);
-        let after = second_pass_counts(&pilot, 5, 1000, rounded);
+        let after = counts_for(&pilot, 5, 1000, rounded);
         let neighbours = [1, 2, 3, 6, 8, 11, 12, 13];
         for p in neighbours {
             assert!(
@@ -384,7 +423,7 @@ mod tests {
         let pilot: Vec<PixelAccumulator> = (0..8 * 6)
             .map(|p| pixel(&[if p % 8 < 4 { 0.0 } else { 1.0 }]))
             .collect();
-        let counts = second_pass_counts(&pilot, 8, 8 * 6 * 4, rounded);
+        let counts = counts_for(&pilot, 8, 8 * 6 * 4, rounded);
         for row in counts.chunks(8) {
             assert!(row[3] > 4 * row[0] && row[4] > 4 * row[7], "{row:?}");
         }
@@ -394,7 +433,7 @@ mod tests {
     fn the_budget_is_shared_and_rounded_to_valid_counts() {
         let pilot: Vec<PixelAccumulator> = (0..64).map(|p| pixel(&[0.0, (p % 7) as f32])).collect();
         let square = |share| Rounding::Square.count(0, share, 1000);
-        let counts = second_pass_counts(&pilot, 8, 64 * 48, square);
+        let counts = counts_for(&pilot, 8, 64 * 48, square);
         assert!(counts.iter().all(|&n| n.isqrt().pow(2) == n));
         let total: u32 = counts.iter().sum();
         // Rounding to squares would move the total; the shares are scaled
@@ -402,12 +441,12 @@ mod tests {
         assert!((3000..=3150).contains(&total), "total {total}");
         // So does rounding each pixel's total to a power of two, coarser.
         let power_of_two = |share| Rounding::PowerOfTwoTotal.count(4, share, 1000);
-        let counts = second_pass_counts(&pilot, 8, 64 * 48, power_of_two);
+        let counts = counts_for(&pilot, 8, 64 * 48, power_of_two);
         assert!(counts.iter().all(|&n| (n + 4).is_power_of_two()));
         let total: u32 = counts.iter().sum();
         assert!((2900..=3250).contains(&total), "total {total}");
         // A flat image shares the budget evenly.
-        let flat = second_pass_counts(&[pixel(&[0.5, 0.5]); 64], 8, 64 * 48, rounded);
+        let flat = counts_for(&[pixel(&[0.5, 0.5]); 64], 8, 64 * 48, rounded);
         assert!(flat.iter().all(|&n| n == 48), "{flat:?}");
     }
 
@@ -426,7 +465,7 @@ mod tests {
                 ("power of two", Rounding::PowerOfTwoTotal, 4),
                 ("square", Rounding::Square, 0),
             ] {
-                let counts = second_pass_counts(&pilot, 16, budget, |share| {
+                let counts = counts_for(&pilot, 16, budget, |share| {
                     rounding.count(pilot_spp, share, 1000)
                 });
                 let spent: u64 = counts.iter().map(|&n| n as u64).sum();
@@ -494,8 +533,7 @@ mod tests {
                 ..RenderSettings::default()
             };
             let rounding = Rounding::of(&settings);
-            let counts =
-                second_pass_counts(&pilot, 3, 1_000_000, |share| rounding.count(4, share, 100));
+            let counts = counts_for(&pilot, 3, 1_000_000, |share| rounding.count(4, share, 100));
             assert!(counts.iter().all(|&n| n <= 100), "{sampler}: {counts:?}");
         }
     }
