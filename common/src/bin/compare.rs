@@ -142,7 +142,7 @@ fn read(path: &Path, size: Option<(u32, u32)>) -> Result<(u32, u32, Vec<Vec3A>),
     {
         return Err(format!(
             "{} is {width}x{height}, but the image is {}x{}",
-            path.display(),
+            common::printable::shortened_path(path),
             expected.0,
             expected.1
         ));
@@ -249,7 +249,7 @@ fn run(args: &Args) -> Result<bool, String> {
 }
 
 fn main() -> ExitCode {
-    let args = Args::parse();
+    let args = common::cli::usage::parsed::<Args>();
     match run(&args) {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::from(1),

@@ -16,6 +16,7 @@
 
 pub mod outputs;
 mod summary;
+pub mod usage;
 mod variance;
 
 pub use summary::{Strategy, Summary};
@@ -186,12 +187,13 @@ where
         "Render a scene file to an image with chapter {}'s ray tracer.",
         chapter.number
     );
-    let matches = ChapterArgs::<F>::command()
-        .name(chapter.binary)
-        .about(about.clone())
-        .long_about(about)
-        .get_matches();
-    let args = ChapterArgs::<F>::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
+    let matches = usage::matched(
+        ChapterArgs::<F>::command()
+            .name(chapter.binary)
+            .about(about.clone())
+            .long_about(about),
+    );
+    let args = ChapterArgs::<F>::from_arg_matches(&matches).unwrap_or_else(|e| usage::exit_with(e));
     let flags = &args.chapter;
     let result = run(chapter, &args.render, flags, |scene, settings, progress| {
         render(scene, settings, progress, flags)

@@ -195,7 +195,7 @@ pub const MAX_READ_PIXELS: u64 = 8192 * 8192;
 /// Reads a PNG (decoded from sRGB) or EXR (linear) image as linear RGB.
 pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> {
     let format = ImageFormat::from_path(path)?;
-    let fail = |e: String| format!("cannot read {}: {e}", path.display());
+    let fail = |e: String| format!("cannot read {}: {e}", shortened_path(path));
     let too_large = |width: u64, height: u64| {
         (width * height > MAX_READ_PIXELS).then(|| {
             fail(format!(

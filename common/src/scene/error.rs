@@ -5,7 +5,7 @@
 //! under a message may hold control characters, which a terminal would
 //! obey, and the caret counts the width of their escapes.
 
-use crate::printable::{printable, printable_lines, printable_path};
+use crate::printable::{printable, printable_lines, shortened_path};
 use std::fmt;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
@@ -145,7 +145,7 @@ impl fmt::Display for SceneError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         // The message and the path are escaped here too, whoever built
         // them.
-        write!(f, "{}", printable_path(&self.path))?;
+        write!(f, "{}", shortened_path(&self.path))?;
         if let Some((line, column)) = self.location {
             write!(f, ":{line}:{column}")?;
         }

@@ -9,6 +9,7 @@
 
 use super::image_texture::{MAX_TEXTURE_SIZE, Texels, TextureLoadError};
 use crate::image_io::png::{decode_rgb8_png, png_size};
+use crate::printable::shortened_path;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -28,7 +29,10 @@ impl TextureCache {
     /// The texels of the 8-bit sRGB PNG at `path`, decoded on first use.
     pub fn load(&mut self, path: &Path) -> Result<Arc<Texels>, TextureLoadError> {
         let fail = |what: String| {
-            TextureLoadError(format!("cannot load texture {}: {what}", path.display()))
+            TextureLoadError(format!(
+                "cannot load texture {}: {what}",
+                shortened_path(path)
+            ))
         };
         if path.is_dir() {
             return Err(fail("it is a folder, not a PNG file".into()));

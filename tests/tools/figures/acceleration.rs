@@ -217,7 +217,7 @@ struct Args {
 }
 
 fn main() -> std::process::ExitCode {
-    let args = Args::parse();
+    let args = common::cli::usage::parsed::<Args>();
     // This package, `tests/tools`, sits two levels below the workspace root.
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
     let workspace = manifest.ancestors().nth(2).unwrap_or(manifest);

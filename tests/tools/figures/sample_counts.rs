@@ -104,7 +104,7 @@ fn run(book: bool) -> Result<(), String> {
 }
 
 fn main() -> std::process::ExitCode {
-    match run(Args::parse().book) {
+    match run(common::cli::usage::parsed::<Args>().book) {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(message) => {
             eprintln!("error: {message}");

@@ -225,7 +225,7 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    let args = Args::parse();
+    let args = common::cli::usage::parsed::<Args>();
     let chapters = chapters::all();
     let selected: Vec<_> = chapters
         .iter()

@@ -248,6 +248,32 @@ const ROWS: &[Row] = &[
         stderr: &["DIR/\\u{1b}]0;pwned\\u{7}.toml: cannot read the scene file"],
         ..DEFAULT
     },
+    // A file name may be 255 bytes long: each part of a path echoed is
+    // cut to 60 characters, for the scene and its textures as for outputs.
+    Row {
+        name: "long_scene_path",
+        scene: None,
+        args: &[
+            "DIR/aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa.toml",
+            "-o",
+            "DIR/out.png",
+        ],
+        stderr: &[
+            "DIR/aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa...: cannot read the scene file",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "long_texture_path",
+        scene: Some(concat!(
+            "[textures.t]\nimage = { path = \"aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa.png\" }\n",
+            camera!()
+        )),
+        stderr: &[
+            "cannot load texture DIR/aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa...: ",
+        ],
+        ..DEFAULT
+    },
     Row {
         name: "control_characters_in_the_output_path",
         args: &["SCENE", "-o", "DIR/\u{1b}[2J/out.png", "--quiet"],
@@ -1284,6 +1310,21 @@ const ROWS: &[Row] = &[
         args: &["SCENE", "-o", "DIR/out.png", "--seed=-1"],
         code: 2,
         stderr: &["invalid value '-1' for '--seed <SEED>'"],
+        ..DEFAULT
+    },
+    // clap echoes what was typed: escaped, as in every other message.
+    Row {
+        name: "control_characters_in_an_unknown_flag",
+        args: &["SCENE", "-o", "DIR/out.png", "--\u{1b}[2J"],
+        code: 2,
+        stderr: &["unexpected argument '--\\u{1b}[2J'"],
+        ..DEFAULT
+    },
+    Row {
+        name: "control_characters_in_a_flag_value",
+        args: &["SCENE", "-o", "DIR/out.png", "--spp", "\u{1b}]0;pwned\u{7}"],
+        code: 2,
+        stderr: &["invalid value '\\u{1b}]0;pwned\\u{7}' for '--spp <SPP>'"],
         ..DEFAULT
     },
     Row {

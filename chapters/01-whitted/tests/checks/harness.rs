@@ -6,6 +6,7 @@
 //! A run that has not exited after [`TIME_LIMIT`] is killed and fails its
 //! row: bad input must never hang the program.
 #![allow(dead_code)]
+use common::printable::shortened_path;
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -259,6 +260,13 @@ pub fn check(row: &Row) -> Result<(), String> {
 
     let (dir_text, scene_text) = (dir.display().to_string(), scene.display().to_string());
     let substitute = |text: &str| text.replace("SCENE", &scene_text).replace("DIR", &dir_text);
+    // Messages echo each part of a path cut to 60 characters, and the
+    // row's folder and scene are named after the row.
+    let (dir_echoed, scene_echoed) = (shortened_path(&dir), shortened_path(&scene));
+    let echoed = |text: &str| {
+        text.replace("SCENE", &scene_echoed)
+            .replace("DIR", &dir_echoed)
+    };
     let mut command = Command::new(env!("CARGO_BIN_EXE_whitted"));
     command
         .args(row.args.iter().map(|arg| substitute(arg)))
@@ -288,7 +296,7 @@ pub fn check(row: &Row) -> Result<(), String> {
         problems.push("it panicked".into());
     }
     for fragment in row.stderr {
-        let fragment = substitute(fragment);
+        let fragment = echoed(fragment);
         if !stderr.contains(&fragment) {
             problems.push(format!("stderr lacks {fragment:?}"));
         }

@@ -1,0 +1,46 @@
+//! Command-line arguments, parsed so that clap's errors echo no control
+//! character (chapter 1).
+//!
+//! clap repeats an unknown flag or a bad value as it was typed. A control
+//! character in it (an escape sequence pasted by mistake, or put there by
+//! a script) would then reach the terminal, which may obey it: clear the
+//! screen, retitle the window. Every binary of the course, the chapters'
+//! and the tools', therefore parses its arguments through [`parsed`] or
+//! [`matched`]. They print clap's usage errors escaped, as every other
+//! message is (`crate::printable`), with clap's own status (2). For that
+//! the messages are made without clap's colours, whose escape sequences
+//! could not be told from the user's.
+
+use clap::builder::Styles;
+use clap::error::ErrorKind;
+use clap::{ArgMatches, Command, Parser};
+
+/// The arguments of this process as `T`, or the end of the program with
+/// clap's message (help, version or a usage error).
+pub fn parsed<T: Parser>() -> T {
+    let matches = matched(T::command());
+    T::from_arg_matches(&matches).unwrap_or_else(|error| exit_with(error))
+}
+
+/// [`parsed`], for a command built at run time.
+pub fn matched(command: Command) -> ArgMatches {
+    command
+        .styles(Styles::plain())
+        .try_get_matches()
+        .unwrap_or_else(|error| exit_with(error))
+}
+
+/// Prints `error` and exits with its status: help and the version as clap
+/// prints them (they echo nothing of the user's), a usage error escaped.
+pub fn exit_with(error: clap::Error) -> ! {
+    match error.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => error.exit(),
+        _ => {
+            let message = error.render().ansi().to_string();
+            eprint!("{}", crate::printable::printable_lines(&message));
+            std::process::exit(error.exit_code())
+        }
+    }
+}
