@@ -9,6 +9,7 @@
 use super::checks::*;
 use super::description::*;
 use super::locate;
+use super::messages::number;
 use super::motion::{AnyShape, Shutter, place};
 use super::{CameraPose, Primitive, Scene, SceneError};
 use crate::camera::{Lens, ScreenLens, ThinLens};
@@ -64,7 +65,8 @@ fn roughness_exponent(name: &str, value: Option<f32>) -> Check<f32> {
             Ok(value)
         }
         Some(value) => Err(format!(
-            "`{name}` must lie in [0, {MAX_PHONG_EXPONENT:e}] or be inf (a perfect ray), got {value}"
+            "`{name}` must lie in [0, {MAX_PHONG_EXPONENT:e}] or be inf (a perfect ray), got {}",
+            number(value)
         )),
     }
 }
@@ -76,7 +78,8 @@ fn camera(description: &CameraDescription) -> Check<CameraPose> {
     let fov = positive("fov", description.fov)?;
     if fov >= 180.0 {
         return Err(format!(
-            "`fov` is the vertical field of view in degrees and must be below 180, got {fov}"
+            "`fov` is the vertical field of view in degrees and must be below 180, got {}",
+            number(fov)
         ));
     }
     if fov < MIN_FOV_DEGREES {
@@ -187,7 +190,8 @@ fn lens(description: &CameraDescription, look_at_distance: f32) -> Check<Option<
             if !(0.0..=MAX_SCREEN_LENS_PIXELS).contains(&size) {
                 return Err(format!(
                     "`screen_lens.size` is the lens's side in pixels and must lie in \
-                     [0, {MAX_SCREEN_LENS_PIXELS:e}], got {size}"
+                     [0, {MAX_SCREEN_LENS_PIXELS:e}], got {}",
+                    number(size)
                 ));
             }
             Ok(Some(Lens::Screen(ScreenLens {
@@ -202,7 +206,8 @@ fn lens(description: &CameraDescription, look_at_distance: f32) -> Check<Option<
                 None | Some(0.0) => 0.0,
                 Some(radius) if radius < 0.0 => {
                     return Err(format!(
-                        "`aperture_radius` must be positive, or 0 for a pinhole, got {radius}"
+                        "`aperture_radius` must be positive, or 0 for a pinhole, got {}",
+                        number(radius)
                     ));
                 }
                 Some(radius) => length("aperture_radius", radius)?,
@@ -306,7 +311,8 @@ fn material(
     )?;
     if !(0.0..=MAX_PHONG_EXPONENT).contains(&exponent) {
         return Err(format!(
-            "`exponent` must lie in [0, {MAX_PHONG_EXPONENT:e}], got {exponent}"
+            "`exponent` must lie in [0, {MAX_PHONG_EXPONENT:e}], got {}",
+            number(exponent)
         ));
     }
     Ok(Material {

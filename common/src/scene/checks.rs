@@ -9,7 +9,7 @@
 //! table is refused with a message saying which quantity and why. The book's
 //! appendix "Scene format and units" lists the limits.
 
-use super::messages::{quoted, suggest};
+use super::messages::{number, quoted, suggest};
 use super::values::{Color, Vector};
 use crate::math::Vec3A;
 use std::collections::HashMap;
@@ -48,7 +48,7 @@ pub fn positive(name: &str, value: f32) -> Check<f32> {
     if value > 0.0 {
         Ok(value)
     } else {
-        Err(format!("`{name}` must be positive, got {value}"))
+        Err(format!("`{name}` must be positive, got {}", number(value)))
     }
 }
 

@@ -18,6 +18,19 @@ const MAX_SUGGESTIONS: usize = 3;
 /// Up to this many defined names, all of them are listed.
 const MAX_LISTED: usize = 8;
 
+/// A number a message repeats, as a scene would write it: plainly where
+/// that is short (`0.5`, `-3`, `250000`), in e-notation where `{}` would
+/// spell out dozens of digits (`1e30`, not `1000000000000000000000000000000`;
+/// `-2.5e-12`).
+pub fn number(value: f32) -> String {
+    let magnitude = value.abs();
+    if value == 0.0 || !value.is_finite() || (1e-4..1e7).contains(&magnitude) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
+}
+
 /// `name` in backquotes, cut to [`MAX_ECHOED_CHARS`] with an ellipsis and
 /// escaped ([`printable`]).
 pub fn quoted(name: &str) -> String {
@@ -186,6 +199,27 @@ fn here_line(source: &str, line_start: usize) -> &str {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn numbers_are_repeated_as_a_scene_writes_them() {
+        let shown: Vec<String> = [
+            0.5,
+            -3.0,
+            250000.0,
+            1e30,
+            -2.5e-12,
+            1e-4,
+            1e7,
+            0.0,
+            f32::NAN,
+        ]
+        .map(number)
+        .into();
+        let expected = [
+            "0.5", "-3", "250000", "1e30", "-2.5e-12", "0.0001", "1e7", "0", "NaN",
+        ];
+        assert_eq!(shown, expected);
+    }
 
     #[test]
     fn long_names_are_cut_and_short_ones_kept() {

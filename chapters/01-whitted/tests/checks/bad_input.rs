@@ -507,6 +507,22 @@ const ROWS: &[Row] = &[
         ],
         ..DEFAULT
     },
+    // A huge value is repeated as written, not spelled out in 31 digits.
+    Row {
+        name: "huge_phong_exponent",
+        scene: Some(concat!("[materials.m]\nexponent = 1e30\n", camera!())),
+        stderr: &["SCENE:2:1: ", "`exponent` must lie in [0, 1e7], got 1e30"],
+        ..DEFAULT
+    },
+    Row {
+        name: "hugely_negative_radius",
+        scene: Some(concat!(
+            "[materials.m]\n[[spheres]]\ncenter = [0, 1, 0]\nradius = -3e38\nmaterial = \"m\"\n",
+            camera!()
+        )),
+        stderr: &["`radius` must be positive, got -3e38"],
+        ..DEFAULT
+    },
     Row {
         name: "nan_colour",
         scene: Some(concat!("[materials.m]\nalbedo = nan\n", camera!())),
