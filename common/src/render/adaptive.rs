@@ -64,6 +64,7 @@ const BUDGET_TOLERANCE: u64 = 500;
 /// is rounded to a count the sampler accepts (`valid`, from a share to a
 /// count). The shares are then scaled until the rounded counts spend the
 /// budget, since a coarse rounding (to powers of two) can move their sum.
+/// The work is done in `shares`, whose counts are returned.
 fn second_pass_counts(
     pilot: &[PixelAccumulator],
     width: usize,
@@ -248,7 +249,9 @@ where
     let buffers = memory::try_filled(width * height, PixelAccumulator::default())
         .and_then(|pixels| Ok((pixels, Shares::try_new(width * height)?)));
     let (mut pixels, shares) = buffers.map_err(|_| {
-        let per_pixel = std::mem::size_of::<PixelAccumulator>() + 8 + 4;
+        let per_pixel = std::mem::size_of::<PixelAccumulator>()
+            + std::mem::size_of::<f64>()
+            + std::mem::size_of::<u32>();
         memory::refusal(
             &format!("adaptive sampling's sums and counts for {width}x{height} pixels"),
             (width * height * per_pixel) as u64,

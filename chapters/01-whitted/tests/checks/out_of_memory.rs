@@ -52,12 +52,19 @@ fn run_limited(dir: &Path, side: u32) -> Output {
     )
 }
 
-#[test]
-fn a_film_the_system_will_not_grant_is_refused_with_a_message() {
-    let dir = std::env::temp_dir().join(format!("whitted-out-of-memory-{}", std::process::id()));
+/// A fresh folder for the test `name`, holding the camera-only scene as
+/// `scene.toml`.
+fn folder_with_scene(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("whitted-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("scene.toml"), CAMERA_ONLY).unwrap();
+    dir
+}
+
+#[test]
+fn a_film_the_system_will_not_grant_is_refused_with_a_message() {
+    let dir = folder_with_scene("out-of-memory");
 
     // Under the same limit a small image renders: the limit alone is not
     // what fails below.
@@ -123,10 +130,7 @@ const MAX_SWEEP_MIB: u32 = 256;
 
 #[test]
 fn no_buffer_that_grows_with_the_image_aborts_under_any_limit() {
-    let dir = std::env::temp_dir().join(format!("whitted-memory-sweep-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("scene.toml"), CAMERA_ONLY).unwrap();
+    let dir = folder_with_scene("memory-sweep");
     std::fs::write(dir.join("textured.toml"), TEXTURED).unwrap();
     // A 2048 x 2048 texture: 12 MiB decoded.
     let side = 2048;
