@@ -10,6 +10,11 @@
 //! read() shall return 0"). A pipe that has a writer, such as `<(cat
 //! scene.toml)` or `/dev/stdin`, reads as before. On a regular file the
 //! flag changes nothing.
+//!
+//! A writer started just after the render (`whitted p.toml & cat s.toml >
+//! p.toml`) would then find its reader gone, and wait in its own `open()`
+//! for ever. So a reader of a pipe first waits, a bounded time, for
+//! something to arrive ([`wait_for_a_writer`]).
 
 use std::fs::File;
 use std::io;
@@ -34,6 +39,39 @@ pub fn open_for_reading(path: &Path) -> io::Result<File> {
     #[cfg(not(unix))]
     {
         File::open(path)
+    }
+}
+
+/// How long a scene read from a named pipe waits for a writer to start.
+pub const PIPE_WRITER_WAIT: std::time::Duration = std::time::Duration::from_secs(2);
+
+/// Waits at most `limit` for data, or the end of the data, to reach the
+/// pipe `file`: true if something did, false if nothing had opened the
+/// pipe for writing by then. On Linux a pipe opened for reading reports
+/// neither until a writer has come (and, for the end, gone again), so a
+/// writer that starts a moment after the reader is not missed.
+pub fn wait_for_a_writer(file: &File, limit: std::time::Duration) -> io::Result<bool> {
+    #[cfg(unix)]
+    {
+        use rustix::event::{PollFd, PollFlags, Timespec, poll};
+        let mut fds = [PollFd::new(file, PollFlags::IN)];
+        let timeout = Timespec {
+            tv_sec: limit.as_secs() as _,
+            tv_nsec: limit.subsec_nanos() as _,
+        };
+        loop {
+            match poll(&mut fds, Some(&timeout)) {
+                Ok(ready) => return Ok(ready > 0),
+                // A signal that the program handles: wait again.
+                Err(rustix::io::Errno::INTR) => continue,
+                Err(error) => return Err(error.into()),
+            }
+        }
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = (file, limit);
+        Ok(true)
     }
 }
 
@@ -117,6 +155,41 @@ mod tests {
         writer.join().unwrap();
         assert_eq!(text, "a = 1\nb = 2\n");
         assert!(start.elapsed() >= Duration::from_millis(200));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// The reader first, the writer a moment later (`whitted p.toml & cat
+    /// s.toml > p.toml`): the reader waits for it and reads what it
+    /// writes. Without the wait it read nothing at once, and the writer's
+    /// own `open()` then waited for a reader for ever.
+    #[test]
+    fn a_writer_that_starts_after_the_reader_is_waited_for() {
+        let dir = std::env::temp_dir().join(format!("drt-input-late-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let fifo = dir.join("late.toml");
+        make_fifo(&fifo);
+        let file = open_for_reading(&fifo).unwrap();
+        let path = fifo.clone();
+        let writer = std::thread::spawn(move || {
+            std::thread::sleep(Duration::from_millis(300));
+            // Opened for writing only: this open waits for a reader, and
+            // finds this test's.
+            std::fs::write(path, "late = 1\n").unwrap();
+        });
+        let start = Instant::now();
+        assert!(wait_for_a_writer(&file, Duration::from_secs(10)).unwrap());
+        assert!(start.elapsed() >= Duration::from_millis(300));
+        let mut text = String::new();
+        (&file).read_to_string(&mut text).unwrap();
+        writer.join().unwrap();
+        assert_eq!(text, "late = 1\n");
+        // With no writer at all, the wait ends at its limit.
+        let start = Instant::now();
+        let nobody = dir.join("nobody.toml");
+        make_fifo(&nobody);
+        let file = open_for_reading(&nobody).unwrap();
+        assert!(!wait_for_a_writer(&file, Duration::from_millis(100)).unwrap());
+        assert!(start.elapsed() >= Duration::from_millis(100));
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

@@ -28,6 +28,7 @@ pub use features::SceneFeature;
 pub use motion::{AnyShape, Moving, Shutter};
 
 use crate::camera::Camera;
+use crate::input_file::PIPE_WRITER_WAIT;
 use crate::light::{PointLight, RectangleLight};
 use crate::material::{Material, MaterialId};
 use crate::math::{Vec2, Vec3A};
@@ -191,15 +192,23 @@ impl Scene {
             SceneError::whole_file(path, format!("cannot read the scene file: {e}"))
         })?;
         let pipe = crate::input_file::is_pipe(&file);
+        if pipe {
+            // A writer may start a moment after the render (`input_file`).
+            crate::input_file::wait_for_a_writer(&file, PIPE_WRITER_WAIT).map_err(|e| {
+                SceneError::whole_file(path, format!("cannot read the scene file: {e}"))
+            })?;
+        }
         let source = read_bounded(file, MAX_SCENE_FILE_BYTES, path)?;
         if source.is_empty() && pipe {
-            // A named pipe that nothing has opened for writing reads as
-            // empty (see `input_file`); "missing field `camera`" would not
-            // say why.
+            // A named pipe that nothing opened for writing in time reads as
+            // empty; "missing field `camera`" would not say why.
             return Err(SceneError::whole_file(
                 path,
-                "cannot read the scene file: it is a pipe, and nothing wrote to it \
-                 (start the program writing to a named pipe before the render)",
+                format!(
+                    "cannot read the scene file: it is a pipe, and nothing wrote to it within \
+                     {} s (start the program writing to it before, or with, the render)",
+                    PIPE_WRITER_WAIT.as_secs()
+                ),
             ));
         }
         Ok(source)

@@ -319,3 +319,39 @@ fn no_message_about_a_value_of_the_wrong_type_names_a_rust_type() {
     }
     assert!(tried > 500, "only {tried} scenes were refused");
 }
+
+/// A scene read from a named pipe whose writer starts a moment after the
+/// render (`whitted p.toml & cat s.toml > p.toml`) is read whole. Without
+/// the wait for a writer, the read found nothing, the render refused the
+/// scene at once, and the writer's `open()` then waited for ever.
+#[cfg(unix)]
+#[test]
+fn a_scene_pipe_whose_writer_starts_late_is_read() {
+    let dir = std::env::temp_dir().join(format!("drt-scene-late-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let fifo = dir.join("late.toml");
+    let made = std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap();
+    assert!(made.success());
+    let path = fifo.clone();
+    let writer = std::thread::spawn(move || {
+        use std::io::Write;
+        use std::os::unix::fs::OpenOptionsExt;
+        std::thread::sleep(std::time::Duration::from_millis(300));
+        // Opened without waiting (O_NONBLOCK): with no reader there, the
+        // open fails instead of hanging the test.
+        let pipe = std::fs::OpenOptions::new()
+            .write(true)
+            .custom_flags(rustix::fs::OFlags::NONBLOCK.bits() as i32)
+            .open(path);
+        pipe.and_then(|mut pipe| pipe.write_all(b"[camera]\n"))
+            .is_ok()
+    });
+    let source = Scene::read_source(&fifo);
+    let wrote = writer.join().unwrap();
+    assert!(wrote, "the writer found no reader: {source:?}");
+    assert_eq!(source.map_err(|e| e.to_string()).unwrap(), "[camera]\n");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
