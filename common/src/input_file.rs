@@ -91,26 +91,34 @@ pub fn is_pipe(file: &File) -> bool {
     }
 }
 
+/// Named pipes for the tests of every module that reads one.
+#[cfg(all(test, unix))]
+pub(crate) mod test_support {
+    use std::path::PathBuf;
+
+    /// A fresh folder `drt-TAG-PID` under the temporary folder, holding a
+    /// named pipe called `name` that nothing has opened: the folder, and
+    /// the pipe's path. The caller removes the folder.
+    pub(crate) fn fresh_pipe(tag: &str, name: &str) -> (PathBuf, PathBuf) {
+        let dir = std::env::temp_dir().join(format!("drt-{tag}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let pipe = dir.join(name);
+        let made = std::process::Command::new("mkfifo").arg(&pipe).status();
+        assert!(made.is_ok_and(|status| status.success()), "mkfifo");
+        (dir, pipe)
+    }
+}
+
 #[cfg(all(test, unix))]
 mod tests {
+    use super::test_support::fresh_pipe;
     use super::*;
     use std::io::{Read, Write};
     use std::time::{Duration, Instant};
 
-    fn make_fifo(path: &Path) {
-        let status = std::process::Command::new("mkfifo")
-            .arg(path)
-            .status()
-            .expect("mkfifo runs");
-        assert!(status.success());
-    }
-
     #[test]
     fn a_named_pipe_without_a_writer_opens_at_once_and_reads_empty() {
-        let dir = std::env::temp_dir().join(format!("drt-input-fifo-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let fifo = dir.join("nobody-writes.toml");
-        make_fifo(&fifo);
+        let (dir, fifo) = fresh_pipe("input-fifo", "nobody-writes.toml");
         // On a thread, so that a regression fails the test instead of
         // hanging it: File::open would block here forever.
         let (sender, receiver) = std::sync::mpsc::channel();
@@ -130,10 +138,7 @@ mod tests {
 
     #[test]
     fn a_named_pipe_with_a_slow_writer_reads_all_it_writes() {
-        let dir = std::env::temp_dir().join(format!("drt-input-writer-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let fifo = dir.join("written.toml");
-        make_fifo(&fifo);
+        let (dir, fifo) = fresh_pipe("input-writer", "written.toml");
         // Opened for reading and writing, which Linux does without waiting
         // for a reader, so that the writer is there before the reader opens.
         let mut pipe = std::fs::OpenOptions::new()
@@ -164,10 +169,7 @@ mod tests {
     /// own `open()` then waited for a reader for ever.
     #[test]
     fn a_writer_that_starts_after_the_reader_is_waited_for() {
-        let dir = std::env::temp_dir().join(format!("drt-input-late-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let fifo = dir.join("late.toml");
-        make_fifo(&fifo);
+        let (dir, fifo) = fresh_pipe("input-late", "late.toml");
         let file = open_for_reading(&fifo).unwrap();
         let path = fifo.clone();
         let writer = std::thread::spawn(move || {
@@ -183,10 +185,10 @@ mod tests {
         (&file).read_to_string(&mut text).unwrap();
         writer.join().unwrap();
         assert_eq!(text, "late = 1\n");
+        std::fs::remove_dir_all(&dir).unwrap();
         // With no writer at all, the wait ends at its limit.
+        let (dir, nobody) = fresh_pipe("input-nobody", "nobody.toml");
         let start = Instant::now();
-        let nobody = dir.join("nobody.toml");
-        make_fifo(&nobody);
         let file = open_for_reading(&nobody).unwrap();
         assert!(!wait_for_a_writer(&file, Duration::from_millis(100)).unwrap());
         assert!(start.elapsed() >= Duration::from_millis(100));

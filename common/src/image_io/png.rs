@@ -56,9 +56,7 @@ pub fn encode_rgb8_png_by_rows(
     let mut row = vec![0; 3 * width as usize];
     for y in 0..height as usize {
         fill_row(y, &mut row);
-        stream
-            .write_all(&row)
-            .map_err(|e| format!("cannot encode the image: {e}"))?;
+        stream.write_all(&row).map_err(|e| fail(e.into()))?;
     }
     stream.finish().map_err(fail)?;
     png.finish().map_err(fail)

@@ -270,11 +270,8 @@ mod tests {
     #[cfg(unix)]
     #[test]
     fn an_exr_that_is_a_named_pipe_is_refused_without_waiting() {
-        let dir = std::env::temp_dir().join(format!("drt-exr-fifo-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let fifo = dir.join("nobody-writes.exr");
-        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
-        assert!(made.is_ok_and(|status| status.success()), "mkfifo");
+        let (dir, fifo) =
+            crate::input_file::test_support::fresh_pipe("exr-fifo", "nobody-writes.exr");
         // On a thread, so that a regression fails instead of hanging.
         let (sender, receiver) = std::sync::mpsc::channel();
         let path = fifo.clone();

@@ -327,14 +327,7 @@ fn no_message_about_a_value_of_the_wrong_type_names_a_rust_type() {
 #[cfg(unix)]
 #[test]
 fn a_scene_pipe_whose_writer_starts_late_is_read() {
-    let dir = std::env::temp_dir().join(format!("drt-scene-late-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let fifo = dir.join("late.toml");
-    let made = std::process::Command::new("mkfifo")
-        .arg(&fifo)
-        .status()
-        .unwrap();
-    assert!(made.success());
+    let (dir, fifo) = crate::input_file::test_support::fresh_pipe("scene-late", "late.toml");
     let path = fifo.clone();
     let writer = std::thread::spawn(move || {
         use std::io::Write;
