@@ -8,6 +8,7 @@
 //! temporary file (`temporary.rs`).
 
 pub mod png;
+mod read_errors;
 mod srgb;
 mod temporary;
 mod write;

@@ -74,7 +74,9 @@ fn decoder(path: &Path, max_bytes: usize) -> Result<png::Decoder<BufReader<File>
 /// decoding its pixels (so a size limit can be checked first).
 pub fn png_size(path: &Path) -> Result<(u32, u32), String> {
     let mut decoder = decoder(path, usize::MAX)?;
-    let info = decoder.read_header_info().map_err(|e| e.to_string())?;
+    let info = decoder
+        .read_header_info()
+        .map_err(|e| super::read_errors::png_problem(path, e))?;
     Ok((info.width, info.height))
 }
 
@@ -82,9 +84,8 @@ pub fn png_size(path: &Path) -> Result<(u32, u32), String> {
 /// to allocate more than `max_bytes` while decoding. Grey is repeated into
 /// all three channels; alpha is dropped.
 pub fn decode_rgb8_png(path: &Path, max_bytes: usize) -> Result<(u32, u32, Vec<u8>), String> {
-    let mut reader = decoder(path, max_bytes)?
-        .read_info()
-        .map_err(|e| e.to_string())?;
+    let problem = |e| super::read_errors::png_problem(path, e);
+    let mut reader = decoder(path, max_bytes)?.read_info().map_err(problem)?;
     let size = reader
         .output_buffer_size()
         .ok_or("the image is too large to decode")?;
@@ -97,7 +98,7 @@ pub fn decode_rgb8_png(path: &Path, max_bytes: usize) -> Result<(u32, u32, Vec<u
         crate::memory::refusal("its decoded texels", refused.bytes)
     };
     let mut buffer = crate::memory::try_filled(size, 0u8).map_err(refused)?;
-    let frame = reader.next_frame(&mut buffer).map_err(|e| e.to_string())?;
+    let frame = reader.next_frame(&mut buffer).map_err(problem)?;
     buffer.truncate(frame.buffer_size());
     let rgb = match frame.color_type {
         png::ColorType::Rgb => buffer,

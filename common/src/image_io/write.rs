@@ -228,8 +228,8 @@ pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> 
                 Ok(std::io::BufReader::new(file))
             };
             // The header first: its size bounds what the pixels will take.
-            let meta = exr::meta::MetaData::read_from_buffered(open()?, false)
-                .map_err(|e| fail(e.to_string()))?;
+            let problem = |e| fail(super::read_errors::exr_problem(path, e));
+            let meta = exr::meta::MetaData::read_from_buffered(open()?, false).map_err(problem)?;
             let header = meta
                 .headers
                 .first()
@@ -255,7 +255,7 @@ pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> 
                 .first_valid_layer()
                 .all_attributes()
                 .from_buffered(open()?)
-                .map_err(|e| fail(e.to_string()))?;
+                .map_err(problem)?;
             let size = image.layer_data.size;
             let (_, pixels) = image.layer_data.channel_data.pixels;
             Ok((size.width() as u32, size.height() as u32, pixels))

@@ -1044,8 +1044,7 @@ const ROWS: &[Row] = &[
         stderr: &[
             "SCENE:1:1: ",
             "cannot load texture",
-            "notes.png",
-            "PNG signature",
+            "notes.png: it is not a PNG image: the file holds text",
         ],
         ..DEFAULT
     },
@@ -1061,8 +1060,7 @@ const ROWS: &[Row] = &[
         stderr: &[
             "SCENE:1:1: ",
             "cannot load texture",
-            "light.exr",
-            "PNG signature",
+            "light.exr: it is not a PNG image: the file holds an OpenEXR image",
         ],
         ..DEFAULT
     },
@@ -1086,7 +1084,54 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         files: &[("cut.png", Content::TruncatedGridPng)],
-        stderr: &["SCENE:1:1: ", "cannot load texture", "cut.png"],
+        stderr: &[
+            "SCENE:1:1: ",
+            "cannot load texture",
+            "cut.png: the file ends early: it was cut short",
+        ],
+        ..DEFAULT
+    },
+    // A decoder's own words are for its developers ("CRC error: expected
+    // 0x.. have 0x.. while decoding ChunkType { type: IHDR, critical: true,
+    // .. } chunk."); the message says what is wrong with the file.
+    Row {
+        name: "texture_damaged",
+        scene: Some(concat!(
+            "[textures.t]\nimage = { path = \"bad.png\" }\n",
+            camera!()
+        )),
+        files: &[("bad.png", Content::DamagedGridPng)],
+        stderr: &[
+            "SCENE:1:1: ",
+            "cannot load texture DIR/bad.png: the file is damaged: the checksum of its IHDR \
+             chunk does not match its contents",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "texture_empty_file",
+        scene: Some(concat!(
+            "[textures.t]\nimage = { path = \"empty.png\" }\n",
+            camera!()
+        )),
+        files: &[("empty.png", Content::Bytes(b""))],
+        stderr: &[
+            "SCENE:1:1: ",
+            "cannot load texture DIR/empty.png: the file is empty",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "texture_in_jpeg",
+        scene: Some(concat!(
+            "[textures.t]\nimage = { path = \"photo.png\" }\n",
+            camera!()
+        )),
+        files: &[(
+            "photo.png",
+            Content::Bytes(b"\xff\xd8\xff\xe0\x00\x10JFIF\x00"),
+        )],
+        stderr: &["photo.png: it is not a PNG image: the file holds a JPEG image"],
         ..DEFAULT
     },
     Row {

@@ -69,6 +69,9 @@ pub enum Content {
     GridPng,
     /// The first bytes of `grid.png`: a valid signature, then nothing.
     TruncatedGridPng,
+    /// `grid.png` with a byte of its header (the width) changed, so that
+    /// the header's checksum no longer matches.
+    DamagedGridPng,
     /// A PNG whose header claims 100000 x 100000 pixels.
     HugePngHeader,
     /// A sparse file of 17 MiB, over the scene file limit.
@@ -159,6 +162,12 @@ fn write_content(path: &Path, content: Content) {
             fs::write(path, bytes.unwrap()).unwrap()
         }
         Content::TruncatedGridPng => fs::write(path, &grid_png()[..60]).unwrap(),
+        Content::DamagedGridPng => {
+            let mut bytes = grid_png();
+            // Bytes 16 to 19 are the IHDR chunk's width.
+            bytes[18] ^= 0x40;
+            fs::write(path, bytes).unwrap()
+        }
         Content::HugePngHeader => fs::write(path, huge_png_header()).unwrap(),
         Content::Sparse17MiB => fs::File::create(path)
             .and_then(|file| file.set_len(17 << 20))
