@@ -44,3 +44,25 @@ pub fn exit_with(error: clap::Error) -> ! {
         }
     }
 }
+
+/// Parses a count or a size given on the command line (`--spp 16`). Rust's
+/// own parser, which clap would call, says "invalid digit found in string"
+/// of `-1` and of `16x` alike; this says what was expected. The flag's own
+/// range (1 to 65536 samples, say) is checked with the scene's values,
+/// which may set the same settings. A flag parsed by it must allow
+/// negative numbers, or clap takes `-1` for a flag of its own and suggests
+/// writing `-- -1`, which would pass it as the scene's path.
+pub fn whole_number<T>(text: &str) -> Result<T, String>
+where
+    T: std::str::FromStr<Err = std::num::ParseIntError> + num_traits::Bounded + std::fmt::Display,
+{
+    use std::num::IntErrorKind;
+    text.parse::<T>().map_err(|error| match error.kind() {
+        IntErrorKind::Empty => "expected a whole number, got nothing".to_string(),
+        IntErrorKind::PosOverflow => {
+            format!("{text} is too large: it can be at most {}", T::max_value())
+        }
+        _ if text.starts_with('-') => "expected a whole number, not a negative one".to_string(),
+        _ => "expected a whole number, written in the digits 0 to 9".to_string(),
+    })
+}

@@ -1363,14 +1363,37 @@ const ROWS: &[Row] = &[
         name: "non_numeric_spp",
         args: &["SCENE", "-o", "DIR/out.png", "--spp", "many"],
         code: 2,
-        stderr: &["invalid value 'many' for '--spp <SPP>'"],
+        stderr: &[
+            "invalid value 'many' for '--spp <SPP>': expected a whole number, written in the \
+             digits 0 to 9",
+        ],
         ..DEFAULT
     },
     Row {
         name: "negative_seed",
         args: &["SCENE", "-o", "DIR/out.png", "--seed=-1"],
         code: 2,
-        stderr: &["invalid value '-1' for '--seed <SEED>'"],
+        stderr: &[
+            "invalid value '-1' for '--seed <SEED>': expected a whole number, not a negative one",
+        ],
+        ..DEFAULT
+    },
+    // Written with a space, clap took `-1` for a flag of its own and
+    // suggested `-- -1`, which would have made it the scene's path.
+    Row {
+        name: "negative_width_after_a_space",
+        args: &["SCENE", "-o", "DIR/out.png", "--width", "-5"],
+        code: 2,
+        stderr: &[
+            "invalid value '-5' for '--width <WIDTH>': expected a whole number, not a negative one",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "spp_beyond_its_type",
+        args: &["SCENE", "-o", "DIR/out.png", "--spp", "99999999999"],
+        code: 2,
+        stderr: &["99999999999 is too large: it can be at most 4294967295"],
         ..DEFAULT
     },
     // clap echoes what was typed: escaped, as in every other message.
