@@ -91,6 +91,19 @@ fn escape(text: &str, keep_line_feeds: bool) -> Cow<'_, str> {
     Cow::Owned(out)
 }
 
+/// A number a message repeats, as a scene or a command line would write it: plainly where
+/// that is short (`0.5`, `-3`, `250000`), in e-notation where `{}` would
+/// spell out dozens of digits (`1e30`, not `1000000000000000000000000000000`;
+/// `-2.5e-12`).
+pub fn number(value: f32) -> String {
+    let magnitude = value.abs();
+    if value == 0.0 || !value.is_finite() || (1e-4..1e7).contains(&magnitude) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -24,10 +24,10 @@ pub struct DepthOfFieldFlags {
     #[arg(long, value_enum)]
     pub lens_sampler: Option<SamplerKind>,
     /// Thin-lens aperture radius in metres (0 is a pinhole); replaces the scene's lens by a thin lens.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, value_parser = common::cli::usage::real_number)]
     pub aperture_radius: Option<f32>,
     /// Thin-lens distance to the plane of focus in metres, along the view axis; replaces the scene's lens by a thin lens.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, value_parser = common::cli::usage::real_number)]
     pub focus_distance: Option<f32>,
     /// Thin-lens aperture shape; replaces the scene's lens by a thin lens.
     #[arg(long, value_enum)]
@@ -71,7 +71,8 @@ impl DepthOfFieldFlags {
             {
                 let least = if zero { "0 (a pinhole)" } else { "above 0" };
                 return Err(format!(
-                    "{flag} is a length in metres and must be {least} up to {MAX_LENGTH:e}, got {value}"
+                    "{flag} is a length in metres and must be {least} up to {MAX_LENGTH:e}, got {}",
+                    common::printable::number(value)
                 ));
             }
         }
@@ -167,10 +168,15 @@ mod tests {
             (&["--aperture-radius", "inf"], "--aperture-radius"),
             (&["--focus-distance", "0"], "--focus-distance"),
             (&["--focus-distance", "1e13"], "--focus-distance"),
+            // Repeated as written, not as 38 digits.
+            (&["--focus-distance", "3e38"], "up to 1e12, got 3e38"),
         ] {
             let message = parse(flags).unwrap().tracer(&settings).unwrap_err();
             assert!(message.contains(expected), "{flags:?}: {message}");
         }
+        // Beyond f32, a radius would read as infinity: refused as written.
+        let message = parse(&["--aperture-radius", "1e40"]).unwrap_err();
+        assert!(message.contains("1e40 is too large"), "{message}");
         let message = parse(&["--aperture", "hexagon"]).unwrap_err();
         assert!(message.contains("square"), "{message}");
         let message = parse(&["--lens-samples", "64"])

@@ -66,3 +66,68 @@ where
         _ => "expected a whole number, written in the digits 0 to 9".to_string(),
     })
 }
+
+/// Parses a length or another real number given on the command line
+/// (`--aperture-radius 0.05`). Rust's parser says "invalid float literal"
+/// of `0,05`, and reads `1e40` as infinity, which the flag's range check
+/// would then report as "got inf", a value nobody typed. `nan` and `inf`,
+/// written as such, pass through to that check.
+pub fn real_number(text: &str) -> Result<f32, String> {
+    let value: f32 = text
+        .trim()
+        .parse()
+        .map_err(|_| "expected a number, such as 0.05 or 2e-3".to_string())?;
+    let written_infinite = text.trim().trim_start_matches(['+', '-']).to_lowercase();
+    if value.is_infinite() && !matches!(written_infinite.as_str(), "inf" | "infinity") {
+        return Err(format!(
+            "{} is too large: it is read as a 32-bit float, whose largest magnitude is {:e}",
+            text.trim(),
+            f32::MAX
+        ));
+    }
+    Ok(value)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn counts_say_what_was_expected() {
+        assert_eq!(whole_number::<u32>("16"), Ok(16));
+        let refused = |text: &str| whole_number::<u32>(text).unwrap_err();
+        assert_eq!(refused("-1"), "expected a whole number, not a negative one");
+        assert_eq!(
+            refused("16x"),
+            "expected a whole number, written in the digits 0 to 9"
+        );
+        assert_eq!(refused(""), "expected a whole number, got nothing");
+        assert_eq!(
+            refused("99999999999"),
+            "99999999999 is too large: it can be at most 4294967295"
+        );
+    }
+
+    #[test]
+    fn real_numbers_beyond_f32_are_refused_as_written() {
+        assert_eq!(real_number("0.05"), Ok(0.05));
+        assert_eq!(real_number("-1"), Ok(-1.0));
+        // Written as such, infinity and NaN reach the flag's range check.
+        assert_eq!(real_number("inf"), Ok(f32::INFINITY));
+        assert!(real_number("nan").unwrap().is_nan());
+        assert!(
+            real_number("1e40")
+                .unwrap_err()
+                .starts_with("1e40 is too large")
+        );
+        assert!(
+            real_number("-1e40")
+                .unwrap_err()
+                .starts_with("-1e40 is too large")
+        );
+        assert_eq!(
+            real_number("0,05").unwrap_err(),
+            "expected a number, such as 0.05 or 2e-3"
+        );
+    }
+}

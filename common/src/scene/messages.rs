@@ -18,18 +18,7 @@ const MAX_SUGGESTIONS: usize = 3;
 /// Up to this many defined names, all of them are listed.
 const MAX_LISTED: usize = 8;
 
-/// A number a message repeats, as a scene would write it: plainly where
-/// that is short (`0.5`, `-3`, `250000`), in e-notation where `{}` would
-/// spell out dozens of digits (`1e30`, not `1000000000000000000000000000000`;
-/// `-2.5e-12`).
-pub fn number(value: f32) -> String {
-    let magnitude = value.abs();
-    if value == 0.0 || !value.is_finite() || (1e-4..1e7).contains(&magnitude) {
-        format!("{value}")
-    } else {
-        format!("{value:e}")
-    }
-}
+pub use crate::printable::number;
 
 /// `name` in backquotes, cut to [`MAX_ECHOED_CHARS`] with an ellipsis and
 /// escaped ([`printable`]).
