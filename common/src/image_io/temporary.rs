@@ -8,7 +8,8 @@
 //! here while it exists, and the first of those signals removes every
 //! listed file and exits with the status a shell gives a program that
 //! signal killed: 128 plus its number (130 for SIGINT, 143 for SIGTERM,
-//! 129 for SIGHUP).
+//! 129 for SIGHUP). A signal the program was started ignoring (SIGHUP
+//! under `nohup`) is left ignored.
 //!
 //! Memory the system refuses during the write ends the program the same
 //! way (`common::memory`), through [`remove_temporary_files`].
@@ -60,13 +61,38 @@ fn temporaries() -> MutexGuard<'static, Vec<PathBuf>> {
         .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
+/// The signals this process was started with set to be ignored, as a mask
+/// with bit `n - 1` for signal `n`: `nohup` starts a program so for
+/// SIGHUP, and a shell without job control starts a background job so for
+/// SIGINT. Linux lists them in `/proc/self/status` (`SigIgn:`, in hex);
+/// elsewhere none are known to be ignored.
+fn ignored_at_start() -> u64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find_map(|line| line.strip_prefix("SigIgn:"))
+        .and_then(|mask| u64::from_str_radix(mask.trim(), 16).ok())
+        .unwrap_or(0)
+}
+
 fn listen_for_signals() {
     #[cfg(unix)]
     LISTENING.call_once(|| {
         use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+        // A signal the program was started ignoring stays ignored: catching
+        // it would let the hang-up that `nohup` guards against end the
+        // render in its last second, with its image.
+        let ignored = ignored_at_start();
+        let caught: Vec<i32> = [SIGINT, SIGTERM, SIGHUP]
+            .into_iter()
+            .filter(|&signal| ignored & (1 << (signal - 1)) == 0)
+            .collect();
+        if caught.is_empty() {
+            return;
+        }
         // Without the thread, the signals keep their default action, which
         // ends the program as before, only without the clean-up.
-        let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP]) else {
+        let Ok(mut signals) = signal_hook::iterator::Signals::new(caught) else {
             return;
         };
         let _ = std::thread::Builder::new()

@@ -30,8 +30,17 @@ fn written_temporary(dir: &Path) -> Option<PathBuf> {
         })
 }
 
-fn start(dir: &Path, side: u32) -> Child {
-    Command::new(env!("CARGO_BIN_EXE_whitted"))
+/// The binary, started by `sh` with the signals in `ignored` (names `trap`
+/// knows, such as `HUP`) set to be ignored, as `nohup` starts a program.
+fn start(dir: &Path, side: u32, ignored: &str) -> Child {
+    Command::new("sh")
+        .arg("-c")
+        .arg(if ignored.is_empty() {
+            "exec \"$0\" \"$@\"".to_string()
+        } else {
+            format!("trap '' {ignored}; exec \"$0\" \"$@\"")
+        })
+        .arg(env!("CARGO_BIN_EXE_whitted"))
         .arg(dir.join("scene.toml"))
         .args(["-o", "out.exr", "--spp", "1", "--max-depth", "0", "--quiet"])
         .args(["--width", &side.to_string(), "--height", &side.to_string()])
@@ -41,9 +50,10 @@ fn start(dir: &Path, side: u32) -> Child {
         .expect("the whitted binary runs")
 }
 
-/// Sends `signal` (a name `kill` knows) to the binary mid-write; the
+/// Sends `signal` (a name `kill` knows) to the binary mid-write, the
+/// binary having been started with the signals in `ignored` ignored; the
 /// status it exited with, and the folder's files after.
-fn interrupt_write(name: &str, signal: &str) -> (Option<i32>, Vec<String>) {
+fn interrupt_write(name: &str, signal: &str, ignored: &str) -> (Option<i32>, Vec<String>) {
     let dir = std::env::temp_dir().join(format!("whitted-interrupt-{}-{name}", std::process::id()));
     let _ = fs::remove_dir_all(&dir);
     fs::create_dir_all(&dir).unwrap();
@@ -51,7 +61,7 @@ fn interrupt_write(name: &str, signal: &str) -> (Option<i32>, Vec<String>) {
     // Should the write ever end before it is seen, a larger image takes
     // longer; in practice the first attempt sees it.
     for side in [1024, 2048, 4096] {
-        let mut child = start(&dir, side);
+        let mut child = start(&dir, side, ignored);
         let start = Instant::now();
         let mut seen = false;
         while child.try_wait().unwrap().is_none() && start.elapsed() < PATIENCE {
@@ -86,14 +96,27 @@ fn interrupt_write(name: &str, signal: &str) -> (Option<i32>, Vec<String>) {
 
 #[test]
 fn sigterm_during_the_write_removes_the_temporary_file() {
-    let (code, files) = interrupt_write("term", "TERM");
+    let (code, files) = interrupt_write("term", "TERM", "");
     assert_eq!(files, ["scene.toml"], "left behind");
     assert_eq!(code, Some(143));
 }
 
 #[test]
 fn ctrl_c_during_the_write_removes_the_temporary_file() {
-    let (code, files) = interrupt_write("int", "INT");
+    let (code, files) = interrupt_write("int", "INT", "");
     assert_eq!(files, ["scene.toml"], "left behind");
     assert_eq!(code, Some(130));
+}
+
+/// Under `nohup` (SIGHUP ignored), a hang-up during the write must not end
+/// the render: the image is finished and renamed into place.
+#[test]
+fn a_hang_up_that_nohup_ignores_does_not_end_the_write() {
+    let (code, files) = interrupt_write("nohup", "HUP", "HUP");
+    assert_eq!(
+        files,
+        ["out.exr", "scene.toml"],
+        "the image, and nothing else"
+    );
+    assert_eq!(code, Some(0));
 }
