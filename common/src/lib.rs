@@ -18,6 +18,7 @@ pub mod material;
 pub mod math;
 pub mod memory;
 pub mod optics;
+pub mod os_errors;
 pub mod printable;
 pub mod ray;
 pub mod render;

@@ -45,7 +45,11 @@ pub fn encode_rgb8_png_by_rows(
     height: u32,
     mut fill_row: impl FnMut(usize, &mut [u8]),
 ) -> Result<(), String> {
-    let fail = |e: png::EncodingError| format!("cannot encode the image: {e}");
+    let fail = |e: png::EncodingError| match e {
+        // The file's own failure (a full disk), said as such.
+        png::EncodingError::IoError(e) => crate::os_errors::problem(&e),
+        e => format!("cannot encode the image: {e}"),
+    };
     let mut encoder = png::Encoder::new(writer, width, height);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
@@ -63,7 +67,8 @@ pub fn encode_rgb8_png_by_rows(
 }
 
 fn decoder(path: &Path, max_bytes: usize) -> Result<png::Decoder<BufReader<File>>, String> {
-    let file = crate::input_file::open_for_reading(path).map_err(|e| e.to_string())?;
+    let file =
+        crate::input_file::open_for_reading(path).map_err(|e| crate::os_errors::problem(&e))?;
     let limits = png::Limits { bytes: max_bytes };
     let mut decoder = png::Decoder::new_with_limits(BufReader::new(file), limits);
     decoder.set_transformations(png::Transformations::normalize_to_color8());

@@ -110,7 +110,7 @@ fn clause(message: &str) -> String {
 pub fn png_problem(path: &Path, error: png::DecodingError) -> String {
     match error {
         png::DecodingError::IoError(e) if e.kind() == ErrorKind::UnexpectedEof => cut_short(path),
-        png::DecodingError::IoError(e) => e.to_string(),
+        png::DecodingError::IoError(e) => crate::os_errors::problem(&e),
         png::DecodingError::Format(format) => {
             let message = format.to_string();
             if message.starts_with("Invalid PNG signature") {
@@ -165,7 +165,7 @@ pub fn exr_problem(path: &Path, error: exr::error::Error) -> String {
             clause(&message)
         ),
         Error::Io(e) if e.kind() == ErrorKind::UnexpectedEof => cut_short(path),
-        Error::Io(e) => e.to_string(),
+        Error::Io(e) => crate::os_errors::problem(&e),
         Error::Aborted => "reading it was cancelled".into(),
     }
 }

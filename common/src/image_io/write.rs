@@ -57,7 +57,13 @@ fn temporary_beside(path: &Path) -> Result<PathBuf, String> {
 /// temporary file [`write_linear_image`] would write first. So a render
 /// that could not save its image is refused before it starts.
 pub fn check_can_write(path: &Path) -> Result<(), String> {
-    let fail = |e: std::io::Error| format!("cannot write {}: {e}", shortened_path(path));
+    let fail = |e: std::io::Error| {
+        format!(
+            "cannot write {}: {}",
+            shortened_path(path),
+            crate::os_errors::problem(&e)
+        )
+    };
     // `stat` of a name the file system cannot hold fails with "File name
     // too long" rather than "not found".
     match fs::symlink_metadata(path) {
@@ -83,11 +89,11 @@ fn write_atomically_with(
     // `create_new`: a name this process has not used, in a folder another
     // process may share, is still refused rather than overwritten.
     let written = fs::File::create_new(&temporary)
-        .map_err(|e| e.to_string())
+        .map_err(|e| crate::os_errors::problem(&e))
         .and_then(|file| {
             let mut writer = BufWriter::new(file);
             write(&mut writer)?;
-            writer.flush().map_err(|e| e.to_string())
+            writer.flush().map_err(|e| crate::os_errors::problem(&e))
         });
     if let Err(e) = written {
         // A full disk fails part-way, leaving part of the image behind.
@@ -97,9 +103,10 @@ fn write_atomically_with(
     fs::rename(&temporary, path).map_err(|e| {
         let _ = fs::remove_file(&temporary);
         format!(
-            "cannot rename {} to {}: {e}",
+            "cannot rename {} to {}: {}",
             shortened_path(&temporary),
-            shortened_path(path)
+            shortened_path(path),
+            crate::os_errors::problem(&e)
         )
     })
 }
@@ -108,7 +115,9 @@ fn write_atomically_with(
 /// a rename, so `path` holds either its old contents or all of the new ones.
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
     write_atomically_with(path, |writer| {
-        writer.write_all(bytes).map_err(|e| e.to_string())
+        writer
+            .write_all(bytes)
+            .map_err(|e| crate::os_errors::problem(&e))
     })
 }
 
@@ -156,7 +165,11 @@ fn encode_into<W: Write + Seek>(
             Image::from_encoded_channels((width as usize, height as usize), encoding, channels)
                 .write()
                 .to_buffered(writer)
-                .map_err(|e| format!("cannot encode the image: {e}"))
+                .map_err(|e| match e {
+                    // The file's own failure (a full disk), said as such.
+                    exr::error::Error::Io(e) => crate::os_errors::problem(&e),
+                    e => format!("cannot encode the image: {e}"),
+                })
         }
     }
 }
@@ -220,8 +233,8 @@ pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> 
             // Opened without waiting, as every input is (`input_file`), and
             // a pipe refused: EXR is read by seeking, which a pipe cannot.
             let open = || {
-                let file =
-                    crate::input_file::open_for_reading(path).map_err(|e| fail(e.to_string()))?;
+                let file = crate::input_file::open_for_reading(path)
+                    .map_err(|e| fail(crate::os_errors::problem(&e)))?;
                 if crate::input_file::is_pipe(&file) {
                     return Err(fail("it is a pipe; an EXR image must be a file".into()));
                 }

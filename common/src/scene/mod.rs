@@ -189,13 +189,25 @@ impl Scene {
     /// caller that keeps the text to place later messages in it.
     pub fn read_source(path: &Path) -> Result<String, SceneError> {
         let file = crate::input_file::open_for_reading(path).map_err(|e| {
-            SceneError::whole_file(path, format!("cannot read the scene file: {e}"))
+            SceneError::whole_file(
+                path,
+                format!(
+                    "cannot read the scene file: {}",
+                    crate::os_errors::problem(&e)
+                ),
+            )
         })?;
         let pipe = crate::input_file::is_pipe(&file);
         if pipe {
             // A writer may start a moment after the render (`input_file`).
             crate::input_file::wait_for_a_writer(&file, PIPE_WRITER_WAIT).map_err(|e| {
-                SceneError::whole_file(path, format!("cannot read the scene file: {e}"))
+                SceneError::whole_file(
+                    path,
+                    format!(
+                        "cannot read the scene file: {}",
+                        crate::os_errors::problem(&e)
+                    ),
+                )
             })?;
         }
         let source = read_bounded(file, MAX_SCENE_FILE_BYTES, path)?;
@@ -405,7 +417,15 @@ pub fn read_bounded(
     reader
         .take(limit + 1)
         .read_to_end(&mut bytes)
-        .map_err(|e| SceneError::whole_file(path, format!("cannot read the scene file: {e}")))?;
+        .map_err(|e| {
+            SceneError::whole_file(
+                path,
+                format!(
+                    "cannot read the scene file: {}",
+                    crate::os_errors::problem(&e)
+                ),
+            )
+        })?;
     if bytes.len() as u64 > limit {
         return Err(SceneError::whole_file(
             path,

@@ -52,7 +52,9 @@ impl TextureCache {
                     .into(),
             ));
         }
-        let key = path.canonicalize().map_err(|e| fail(e.to_string()))?;
+        let key = path
+            .canonicalize()
+            .map_err(|e| fail(crate::os_errors::problem(&e)))?;
         if let Some(texels) = self.decoded.get(&key) {
             return Ok(Arc::clone(texels));
         }

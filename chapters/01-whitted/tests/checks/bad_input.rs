@@ -341,14 +341,16 @@ const ROWS: &[Row] = &[
     Row {
         name: "scene_missing",
         scene: None,
-        stderr: &["SCENE: ", "cannot read the scene file"],
+        // In the course's words, not the C library's "No such file or
+        // directory (os error 2)".
+        stderr: &["SCENE: cannot read the scene file: there is no such file or folder"],
         ..DEFAULT
     },
     Row {
         name: "scene_is_a_folder",
         scene: None,
         args: &["DIR", "-o", "DIR/out.png", "--quiet"],
-        stderr: &["DIR: ", "cannot read the scene file"],
+        stderr: &["DIR: cannot read the scene file: it is a folder, not a file"],
         ..DEFAULT
     },
     // --- Fields and types.
@@ -1029,8 +1031,7 @@ const ROWS: &[Row] = &[
         )),
         stderr: &[
             "SCENE:1:1: ",
-            "[textures.t]: cannot load texture",
-            "missing.png",
+            "[textures.t]: cannot load texture DIR/missing.png: there is no such file or folder",
         ],
         ..DEFAULT
     },

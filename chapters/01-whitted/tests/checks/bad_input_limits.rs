@@ -190,7 +190,7 @@ fn read_and_output_rows() -> Vec<Row> {
                 "--quiet",
             ]),
             stderr: leak_args(vec![leak(format!(
-                "error: cannot write DIR/{}...: File name too long",
+                "error: cannot write DIR/{}...: the name is longer than the file system accepts",
                 "a".repeat(60)
             ))]),
             ..DEFAULT
