@@ -20,6 +20,7 @@
 //! errors exit with status 2.
 
 use clap::{Parser, ValueEnum};
+use common::cli::outputs::check_tool_output;
 use common::image_io::{read_linear_image, write_linear_image};
 use common::math::Vec3A;
 use common::printable::{printable_lines, printable_path};
@@ -160,6 +161,17 @@ fn run(args: &Args) -> Result<bool, String> {
         && !(scale.is_finite() && scale > 0.0)
     {
         return Err(format!("--scale must be a positive number, not {scale}"));
+    }
+    // The difference image, too, is checked before the comparison, and
+    // may not replace an image it is drawn from.
+    if let Some(path) = &args.difference {
+        let inputs = [Some(&args.image), Some(&args.reference)]
+            .into_iter()
+            .chain([args.variance.as_ref(), args.reference_variance.as_ref()])
+            .flatten()
+            .map(PathBuf::as_path)
+            .collect::<Vec<_>>();
+        check_tool_output("--difference", path, &inputs)?;
     }
     let (width, height, image) = read(&args.image, None)?;
     let size = Some((width, height));

@@ -83,6 +83,21 @@ fn check_writable(flag: &str, output: &Path) -> Result<(), String> {
     check_can_write(output)
 }
 
+/// Checks an image that a tool writes beside what it reads (`compare`'s
+/// `--difference`), as [`check_outputs`] checks a render's: writable, of a
+/// known format, and none of `inputs`, which it would destroy.
+pub fn check_tool_output(flag: &str, output: &Path, inputs: &[&Path]) -> Result<(), String> {
+    check_writable(flag, output)?;
+    if let Some(input) = inputs.iter().find(|input| same_file(output, input)) {
+        return Err(format!(
+            "{flag} {} names {}, one of the images read; writing it would destroy it",
+            shortened_path(output),
+            shortened_path(input)
+        ));
+    }
+    ImageFormat::from_path(output).map(|_| ())
+}
+
 /// Checks the image path `output` and the optional `variance` path: each
 /// writable, of the right format, different from each other and from every
 /// one of `inputs`.

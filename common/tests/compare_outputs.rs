@@ -1,0 +1,63 @@
+//! `compare`'s difference image is checked before the comparison, as a
+//! render's outputs are: it may not replace an image it is drawn from, and
+//! a path it cannot write is refused before any figure is printed.
+
+use common::image_io::write_linear_image;
+use common::math::Vec3A;
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn folder(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("drt-compare-{tag}-{}", std::process::id()));
+    let _ = fs::remove_dir_all(&dir);
+    fs::create_dir_all(&dir).unwrap();
+    let pixels = [Vec3A::new(0.2, 0.4, 0.6); 4];
+    write_linear_image(&dir.join("image.exr"), 2, 2, &pixels).unwrap();
+    write_linear_image(&dir.join("reference.exr"), 2, 2, &[Vec3A::splat(0.5); 4]).unwrap();
+    dir
+}
+
+fn compare(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_compare"))
+        .args(["image.exr", "reference.exr"])
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the compare binary runs")
+}
+
+#[test]
+fn a_difference_image_may_not_replace_an_input() {
+    let dir = folder("input");
+    let before = fs::read(dir.join("reference.exr")).unwrap();
+    for input in ["reference.exr", "./image.exr"] {
+        let output = compare(&dir, &["--difference", input]);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{stderr}");
+        assert!(
+            stderr.contains("one of the images read; writing it would destroy it"),
+            "{stderr}"
+        );
+        assert!(output.stdout.is_empty(), "nothing is compared first");
+    }
+    assert_eq!(fs::read(dir.join("reference.exr")).unwrap(), before);
+    let written = compare(&dir, &["--difference", "difference.png"]);
+    assert_eq!(written.status.code(), Some(0));
+    assert!(dir.join("difference.png").is_file());
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_difference_image_that_cannot_be_written_is_refused_first() {
+    let dir = folder("unwritable");
+    let output = compare(&dir, &["--difference", "missing/difference.png"]);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("the folder missing does not exist"),
+        "{stderr}"
+    );
+    assert!(output.stdout.is_empty(), "nothing is compared first");
+    fs::remove_dir_all(&dir).unwrap();
+}
