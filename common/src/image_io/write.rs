@@ -219,6 +219,19 @@ pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> 
     };
     match format {
         ImageFormat::Png => {
+            // Opened twice, for its size and then for its pixels, and a
+            // pipe gives its bytes only once: the second read would find
+            // the file "cut short".
+            let file = crate::input_file::open_for_reading(path)
+                .map_err(|e| fail(crate::os_errors::problem(&e)))?;
+            if crate::input_file::is_pipe(&file) {
+                return Err(fail(
+                    "it is a pipe; a PNG image to read must be a file (it is read twice, its \
+                     size first)"
+                        .into(),
+                ));
+            }
+            drop(file);
             let (width, height) = super::png::png_size(path).map_err(fail)?;
             if let Some(message) = too_large(width.into(), height.into()) {
                 return Err(message);
@@ -282,19 +295,22 @@ mod tests {
 
     #[cfg(unix)]
     #[test]
-    fn an_exr_that_is_a_named_pipe_is_refused_without_waiting() {
-        let (dir, fifo) =
-            crate::input_file::test_support::fresh_pipe("exr-fifo", "nobody-writes.exr");
-        // On a thread, so that a regression fails instead of hanging.
-        let (sender, receiver) = std::sync::mpsc::channel();
-        let path = fifo.clone();
-        std::thread::spawn(move || sender.send(read_linear_image(&path).map(|_| ())));
-        let result = receiver.recv_timeout(std::time::Duration::from_secs(10));
-        let _ = std::fs::remove_dir_all(&dir);
-        let message = result
-            .expect("read_linear_image waited on the pipe")
-            .unwrap_err();
-        assert!(message.contains("it is a pipe"), "{message}");
+    fn an_image_that_is_a_named_pipe_is_refused_without_waiting() {
+        // EXR is read by seeking, PNG twice (its size, then its pixels):
+        // neither can be read from a pipe, which gives its bytes once.
+        for name in ["nobody-writes.exr", "nobody-writes.png"] {
+            let (dir, fifo) = crate::input_file::test_support::fresh_pipe("image-fifo", name);
+            // On a thread, so that a regression fails instead of hanging.
+            let (sender, receiver) = std::sync::mpsc::channel();
+            let path = fifo.clone();
+            std::thread::spawn(move || sender.send(read_linear_image(&path).map(|_| ())));
+            let result = receiver.recv_timeout(std::time::Duration::from_secs(10));
+            let _ = std::fs::remove_dir_all(&dir);
+            let message = result
+                .expect("read_linear_image waited on the pipe")
+                .unwrap_err();
+            assert!(message.contains("it is a pipe"), "{name}: {message}");
+        }
     }
 
     #[test]
