@@ -239,7 +239,7 @@ mod tests {
                     // A width of 0, with the header's checksum made right again.
                     let mut bytes = png.clone();
                     bytes[16..20].copy_from_slice(&[0; 4]);
-                    let crc = crc32(&bytes[12..29]);
+                    let crc = crc32fast::hash(&bytes[12..29]);
                     bytes[29..33].copy_from_slice(&crc.to_be_bytes());
                     bytes
                 },
@@ -252,22 +252,6 @@ mod tests {
             assert!(!problem.contains("ChunkType"), "{name}: {problem}");
         }
         std::fs::remove_dir_all(&dir).unwrap();
-    }
-
-    /// PNG's chunk checksum (CRC-32, ISO 3309), bit by bit.
-    fn crc32(bytes: &[u8]) -> u32 {
-        let mut crc = !0u32;
-        for &byte in bytes {
-            crc ^= u32::from(byte);
-            for _ in 0..8 {
-                crc = if crc & 1 == 1 {
-                    (crc >> 1) ^ 0xedb8_8320
-                } else {
-                    crc >> 1
-                };
-            }
-        }
-        !crc
     }
 
     #[test]

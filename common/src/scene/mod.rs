@@ -188,27 +188,12 @@ impl Scene {
     /// [`Scene::load`] (its size, UTF-8, a pipe nothing writes to), for a
     /// caller that keeps the text to place later messages in it.
     pub fn read_source(path: &Path) -> Result<String, SceneError> {
-        let file = crate::input_file::open_for_reading(path).map_err(|e| {
-            SceneError::whole_file(
-                path,
-                format!(
-                    "cannot read the scene file: {}",
-                    crate::os_errors::problem(&e)
-                ),
-            )
-        })?;
+        let file = crate::input_file::open_for_reading(path).map_err(|e| unreadable(path, &e))?;
         let pipe = crate::input_file::is_pipe(&file);
         if pipe {
             // A writer may start a moment after the render (`input_file`).
-            crate::input_file::wait_for_a_writer(&file, PIPE_WRITER_WAIT).map_err(|e| {
-                SceneError::whole_file(
-                    path,
-                    format!(
-                        "cannot read the scene file: {}",
-                        crate::os_errors::problem(&e)
-                    ),
-                )
-            })?;
+            crate::input_file::wait_for_a_writer(&file, PIPE_WRITER_WAIT)
+                .map_err(|e| unreadable(path, &e))?;
         }
         let source = read_bounded(file, MAX_SCENE_FILE_BYTES, path)?;
         if source.is_empty() && pipe {
@@ -402,6 +387,17 @@ impl Scene {
     }
 }
 
+/// The scene file at `path` could not be opened or read.
+fn unreadable(path: &Path, error: &std::io::Error) -> SceneError {
+    SceneError::whole_file(
+        path,
+        format!(
+            "cannot read the scene file: {}",
+            crate::os_errors::problem(error)
+        ),
+    )
+}
+
 /// Reads all of `reader` as UTF-8 text, refusing more than `limit` bytes;
 /// `path` names it in errors. The limit bounds the read itself:
 /// `metadata()` reports 0 bytes for a pipe, `/dev/stdin` or `/dev/zero`, so
@@ -417,15 +413,7 @@ pub fn read_bounded(
     reader
         .take(limit + 1)
         .read_to_end(&mut bytes)
-        .map_err(|e| {
-            SceneError::whole_file(
-                path,
-                format!(
-                    "cannot read the scene file: {}",
-                    crate::os_errors::problem(&e)
-                ),
-            )
-        })?;
+        .map_err(|e| unreadable(path, &e))?;
     if bytes.len() as u64 > limit {
         return Err(SceneError::whole_file(
             path,

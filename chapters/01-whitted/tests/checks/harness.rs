@@ -114,22 +114,6 @@ fn grid_png() -> Vec<u8> {
     fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
-/// The CRC-32 of PNG chunks (ISO 3309), bit by bit: a few bytes only.
-fn crc32(bytes: &[u8]) -> u32 {
-    let mut crc = !0u32;
-    for &byte in bytes {
-        crc ^= byte as u32;
-        for _ in 0..8 {
-            crc = if crc & 1 == 1 {
-                (crc >> 1) ^ 0xEDB8_8320
-            } else {
-                crc >> 1
-            };
-        }
-    }
-    !crc
-}
-
 /// A PNG signature and a well-formed header for a 100000 x 100000 RGB
 /// image, and no pixel data.
 fn huge_png_header() -> Vec<u8> {
@@ -140,7 +124,7 @@ fn huge_png_header() -> Vec<u8> {
     let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
     png.extend(13u32.to_be_bytes());
     png.extend(&chunk);
-    png.extend(crc32(&chunk).to_be_bytes());
+    png.extend(crc32fast::hash(&chunk).to_be_bytes());
     png
 }
 
