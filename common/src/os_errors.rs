@@ -36,6 +36,14 @@ pub fn problem(error: &Error) -> String {
         Some(at) if text.ends_with(')') => &text[..at],
         _ => &text,
     };
+    as_clause(text)
+}
+
+/// A library's sentence as a clause of one of ours, after a colon: its
+/// first word in lower case unless it is an acronym ("CRC error"), and no
+/// full stop at the end.
+pub(crate) fn as_clause(sentence: &str) -> String {
+    let text = sentence.trim().trim_end_matches('.').trim_end();
     let mut chars = text.chars();
     let acronym = text.chars().nth(1).is_some_and(char::is_uppercase);
     match chars.next() {

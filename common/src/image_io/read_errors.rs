@@ -51,11 +51,18 @@ fn format_of(bytes: &[u8]) -> Option<&'static str> {
     if bytes.len() >= 12 && &bytes[..4] == b"RIFF" && &bytes[8..12] == b"WEBP" {
         return Some("a WebP image");
     }
-    // Text: a scene file or notes given where an image was meant.
-    let text = std::str::from_utf8(bytes).is_ok_and(|text| {
-        text.chars()
-            .all(|c| !c.is_control() || matches!(c, '\n' | '\r' | '\t'))
-    });
+    // Text: a scene file or notes given where an image was meant. The
+    // first bytes may end inside a character, which is still text.
+    let valid = match std::str::from_utf8(bytes) {
+        Ok(text) => text,
+        Err(e) if e.error_len().is_none() => {
+            std::str::from_utf8(&bytes[..e.valid_up_to()]).unwrap_or_default()
+        }
+        Err(_) => return None,
+    };
+    let text = valid
+        .chars()
+        .all(|c| !c.is_control() || matches!(c, '\n' | '\r' | '\t'));
     text.then_some("text")
 }
 
@@ -80,9 +87,8 @@ fn cut_short(path: &Path) -> String {
     }
 }
 
-/// A decoder's message as a clause of ours: debug output of png's chunk
-/// types reduced to the chunk's name, the first word in lower case unless
-/// it is an acronym ("CRC"), and no full stop at the end.
+/// A decoder's message as a clause of ours ([`crate::os_errors::as_clause`]),
+/// with the debug output of png's chunk types reduced to the chunk's name.
 fn clause(message: &str) -> String {
     let mut text = message.trim().to_string();
     // `ChunkType { type: IHDR, critical: true, .. }` -> `IHDR`.
@@ -97,13 +103,7 @@ fn clause(message: &str) -> String {
             .collect();
         text.replace_range(start..end, &name);
     }
-    let text = text.trim_end_matches('.').trim_end();
-    let mut chars = text.chars();
-    let acronym = text.chars().nth(1).is_some_and(|c| c.is_uppercase());
-    match chars.next() {
-        Some(first) if !acronym => first.to_lowercase().chain(chars).collect(),
-        _ => text.to_string(),
-    }
+    crate::os_errors::as_clause(&text)
 }
 
 /// What a png decoding error says about the file at `path`.
@@ -279,5 +279,7 @@ mod tests {
         assert_eq!(format_of(b"RIFF\0\0\0\0WEBPVP8 "), Some("a WebP image"));
         assert_eq!(format_of(b"[camera]\neye = [0, 0, -5]\n"), Some("text"));
         assert_eq!(format_of(b"\x00\x01\x02\x03"), None);
+        // Cut inside a character ("é" is two bytes): still text.
+        assert_eq!(format_of(b"# caf\xc3"), Some("text"));
     }
 }
