@@ -52,25 +52,25 @@ use std::process::ExitCode;
 )]
 struct Args {
     /// Only this chapter (1, 2, ...); default: every chapter.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = common::cli::usage::whole_number::<u32>)]
     chapter: Option<u32>,
     /// Only the report of this name (e.g. chapter-2-soft-shadows-near).
     #[arg(long)]
     name: Option<String>,
     /// Samples per pixel to measure, comma separated.
-    #[arg(long, value_delimiter = ',', default_value = "1,4,16,64")]
+    #[arg(long, value_delimiter = ',', default_value = "1,4,16,64", allow_negative_numbers = true, value_parser = common::cli::usage::whole_number::<u32>)]
     spp: Vec<u32>,
     /// Image width (default: the chapter's report size).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = common::cli::usage::whole_number::<u32>)]
     width: Option<u32>,
     /// Image height (default: the chapter's report size).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = common::cli::usage::whole_number::<u32>)]
     height: Option<u32>,
-    /// Runs per measurement; the median time is kept.
-    #[arg(long, default_value_t = 3)]
-    runs: usize,
+    /// Runs per measurement, 1 to 1000; the median time is kept.
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=MAX_RUNS))]
+    runs: u32,
     /// Samples per pixel of the converged reference.
-    #[arg(long, default_value_t = 4096)]
+    #[arg(long, default_value_t = 4096, allow_negative_numbers = true, value_parser = common::cli::usage::whole_number::<u32>)]
     reference_spp: u32,
     /// Write the reports into this directory instead of target/reports/.
     #[arg(long, value_name = "DIR", conflicts_with = "book")]
@@ -80,6 +80,9 @@ struct Args {
     #[arg(long)]
     book: bool,
 }
+
+/// The most runs per measurement: each is a whole render.
+const MAX_RUNS: i64 = 1000;
 
 impl Args {
     /// The directory the reports go to: `--out`, the book's with `--book`,
@@ -162,6 +165,11 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
         seed: 0x00c0_ffee,
         ..base
     };
+    // Checked before the reference, which may take minutes: an image too
+    // large to allocate would otherwise end in a panic inside the render.
+    base.check()
+        .and_then(|()| reference_settings.check())
+        .map_err(|message| format!("invalid report settings: {message}"))?;
     let reference = reference(chapter, &scene, &reference_settings)?;
     let mut rows = Vec::new();
     for strategy in (chapter.strategies)() {
@@ -171,7 +179,8 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
                 eprintln!("skip {} at {spp} spp: {message}", strategy.strategy.name);
                 continue;
             }
-            let row = measure(&strategy.strategy, &scene, &settings, args.runs, &reference);
+            let runs = args.runs as usize;
+            let row = measure(&strategy.strategy, &scene, &settings, runs, &reference);
             eprintln!(
                 "{:>14} {:>5} spp: {:.3} s, RMSE {:.5}, efficiency {:.3e}",
                 row.strategy, row.spp, row.seconds, row.rmse, row.efficiency
@@ -206,7 +215,7 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
         scene: &scene,
         settings: &base,
         rows: &rows,
-        runs: args.runs,
+        runs: args.runs as usize,
         how: &how,
     };
     for extra in (chapter.extras)(&input)? {
@@ -250,4 +259,31 @@ fn main() -> ExitCode {
         }
     }
     ExitCode::SUCCESS
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An image too large to allocate is refused before the reference is
+    /// rendered (it panicked inside the render, after a "rendering"
+    /// line), and a report of no runs is refused by the parser.
+    #[test]
+    fn absurd_settings_are_refused_before_any_render() {
+        let chapters = chapters::all();
+        let whitted = chapters.iter().find(|c| c.number == 1).expect("chapter 1");
+        let args = Args::try_parse_from(["report", "--width", "99999999"]).unwrap();
+        let message = report(whitted, &args).unwrap_err();
+        assert!(
+            message.contains("width must be between 1 and 16384 pixels, got 99999999"),
+            "{message}"
+        );
+        let args = Args::try_parse_from(["report", "--reference-spp", "0"]).unwrap();
+        assert!(
+            report(whitted, &args)
+                .unwrap_err()
+                .contains("spp must be between")
+        );
+        assert!(Args::try_parse_from(["report", "--runs", "0"]).is_err());
+    }
 }

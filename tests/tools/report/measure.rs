@@ -61,7 +61,7 @@ pub fn measure(
     runs: usize,
     reference: &Film,
 ) -> Measurement {
-    let runs = runs.max(1);
+    assert!(runs >= 1, "a measurement takes at least one run");
     let mut times = Vec::with_capacity(runs);
     let (mut mse, mut relative_mse, mut rays) = (0.0, 0.0, 0);
     for run in 0..runs {
