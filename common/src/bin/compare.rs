@@ -21,7 +21,7 @@
 
 use clap::{Parser, ValueEnum};
 use common::cli::outputs::check_tool_output;
-use common::image_io::{read_linear_image, write_linear_image};
+use common::image_io::{ImageFormat, read_linear_image, write_linear_image};
 use common::math::Vec3A;
 use common::printable::{printable_lines, printable_path};
 use common::stats::{RELATIVE_EPSILON, false_colour_difference, image_metrics, z_test};
@@ -46,7 +46,7 @@ struct Args {
     #[arg(long)]
     variance: Option<PathBuf>,
     /// Variance of the reference's pixel means (EXR), if known.
-    #[arg(long)]
+    #[arg(long, requires = "variance")]
     reference_variance: Option<PathBuf>,
     /// Write a false-colour difference image here (black = equal, then blue,
     /// green, yellow, red = the scale or more).
@@ -58,16 +58,17 @@ struct Args {
     /// The difference drawn red, fixed: use the same value for two images to
     /// compare their difference images. Default: this image's largest
     /// difference (absolute and log views) or 1, an error of 100% (relative view).
-    #[arg(long, requires = "difference", allow_hyphen_values = true)]
+    #[arg(long, requires = "difference", allow_negative_numbers = true,
+          value_parser = common::cli::usage::real_number)]
     scale: Option<f32>,
-    /// Exit with status 1 if the chosen metric is above this value.
-    #[arg(long)]
+    /// Exit with status 1 if the chosen metric is above this value (0 or more).
+    #[arg(long, allow_negative_numbers = true)]
     threshold: Option<f64>,
     /// The metric `--threshold` applies to.
     #[arg(long, value_enum, default_value_t = Metric::Mre)]
     metric: Metric,
-    /// The |z| beyond which a pixel-channel fails the z-test.
-    #[arg(long, default_value_t = common::check::Z_THRESHOLD)]
+    /// The |z| beyond which a pixel-channel fails the z-test (positive).
+    #[arg(long, default_value_t = common::check::Z_THRESHOLD, allow_negative_numbers = true)]
     z_threshold: f64,
 }
 
@@ -160,7 +161,38 @@ fn run(args: &Args) -> Result<bool, String> {
     if let Some(scale) = args.scale
         && !(scale.is_finite() && scale > 0.0)
     {
-        return Err(format!("--scale must be a positive number, not {scale}"));
+        return Err(format!(
+            "--scale must be a positive number, not {}",
+            common::printable::number(scale)
+        ));
+    }
+    // A NaN threshold would fail every comparison, a negative one too.
+    if let Some(threshold) = args.threshold
+        && !(threshold.is_finite() && threshold >= 0.0)
+    {
+        return Err(format!(
+            "--threshold must be a number, 0 or more, not {threshold}"
+        ));
+    }
+    if !(args.z_threshold.is_finite() && args.z_threshold > 0.0) {
+        return Err(format!(
+            "--z-threshold must be a positive number, not {}",
+            args.z_threshold
+        ));
+    }
+    // A variance is a linear quantity: a PNG's 8-bit sRGB cannot hold it.
+    for (flag, path) in [
+        ("--variance", &args.variance),
+        ("--reference-variance", &args.reference_variance),
+    ] {
+        if let Some(path) = path
+            && ImageFormat::from_path(path)? != ImageFormat::Exr
+        {
+            return Err(format!(
+                "{flag} {}: a variance image must be an .exr file",
+                common::printable::shortened_path(path)
+            ));
+        }
     }
     // The difference image, too, is checked before the comparison, and
     // may not replace an image it is drawn from.
@@ -173,9 +205,22 @@ fn run(args: &Args) -> Result<bool, String> {
             .collect::<Vec<_>>();
         check_tool_output("--difference", path, &inputs)?;
     }
+    // Every input is read before anything is printed, so that an input
+    // of the wrong size ends the run with an error, not half a report.
     let (width, height, image) = read(&args.image, None)?;
     let size = Some((width, height));
     let (_, _, reference) = read(&args.reference, size)?;
+    let variances = match &args.variance {
+        Some(path) => {
+            let variance = read(path, size)?.2;
+            let reference_variance = match &args.reference_variance {
+                Some(path) => read(path, size)?.2,
+                None => vec![Vec3A::ZERO; image.len()],
+            };
+            Some((variance, reference_variance))
+        }
+        None => None,
+    };
     let metrics = image_metrics(&image, &reference);
     println!("image            {}", printable_path(&args.image));
     println!("reference        {}", printable_path(&args.reference));
@@ -184,17 +229,12 @@ fn run(args: &Args) -> Result<bool, String> {
     println!("mean rel. error  {:.6}", metrics.mean_relative_error);
     println!("max abs. diff.   {:.6}", metrics.max_abs_difference);
     let mut z_fail = None;
-    if let Some(path) = &args.variance {
-        let (_, _, variance) = read(path, size)?;
-        let reference_variance = match &args.reference_variance {
-            Some(path) => read(path, size)?.2,
-            None => vec![Vec3A::ZERO; image.len()],
-        };
+    if let Some((variance, reference_variance)) = &variances {
         let report = z_test(
             &image,
-            &variance,
+            variance,
             &reference,
-            &reference_variance,
+            reference_variance,
             args.z_threshold,
         );
         println!(

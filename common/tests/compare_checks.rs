@@ -1,6 +1,8 @@
-//! `compare`'s difference image is checked before the comparison, as a
-//! render's outputs are: it may not replace an image it is drawn from, and
-//! a path it cannot write is refused before any figure is printed.
+//! `compare` checks its whole command line before it prints a figure, as a
+//! render does: the difference image may not replace an image it is drawn
+//! from, a path it cannot write is refused, and every input is read (a
+//! variance of the wrong size or format refused) and every threshold
+//! checked first, so that a script never reads half a report.
 
 use common::image_io::write_linear_image;
 use common::math::Vec3A;
@@ -59,5 +61,44 @@ fn a_difference_image_that_cannot_be_written_is_refused_first() {
         "{stderr}"
     );
     assert!(output.stdout.is_empty(), "nothing is compared first");
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_inputs_and_thresholds_are_refused_before_any_figure() {
+    let dir = folder("inputs");
+    write_linear_image(&dir.join("small.exr"), 1, 1, &[Vec3A::ONE]).unwrap();
+    write_linear_image(&dir.join("variance.png"), 2, 2, &[Vec3A::ZERO; 4]).unwrap();
+    for (args, expected) in [
+        (
+            &["--variance", "small.exr"][..],
+            "small.exr is 1x1, but the image is 2x2",
+        ),
+        (
+            &["--variance", "variance.png"],
+            "a variance image must be an .exr file",
+        ),
+        (
+            &["--threshold", "nan"],
+            "--threshold must be a number, 0 or more, not NaN",
+        ),
+        (
+            &["--threshold", "-1"],
+            "--threshold must be a number, 0 or more, not -1",
+        ),
+        (
+            &["--z-threshold", "0"],
+            "--z-threshold must be a positive number, not 0",
+        ),
+    ] {
+        let output = compare(&dir, args);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(stderr.contains(expected), "{args:?}: {stderr}");
+        assert!(
+            output.stdout.is_empty(),
+            "{args:?}: nothing is printed first"
+        );
+    }
     fs::remove_dir_all(&dir).unwrap();
 }
