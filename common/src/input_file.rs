@@ -91,6 +91,22 @@ pub fn is_pipe(file: &File) -> bool {
     }
 }
 
+/// True if `path` names a pipe, found without opening it (`stat` does not
+/// wait for a writer as `open` would): for an input read more than once,
+/// which a pipe, giving its bytes only once, cannot be.
+pub fn is_named_pipe(path: &Path) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        std::fs::metadata(path).is_ok_and(|m| m.file_type().is_fifo())
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = path;
+        false
+    }
+}
+
 /// Named pipes for the tests of every module that reads one.
 #[cfg(all(test, unix))]
 pub(crate) mod test_support {

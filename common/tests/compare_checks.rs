@@ -29,19 +29,30 @@ fn compare(dir: &Path, args: &[&str]) -> Output {
         .expect("the compare binary runs")
 }
 
+/// Runs `compare` with `args` and checks that it refused them as a usage
+/// error (status 2) with `expected` in its message, before printing a
+/// single figure.
+fn assert_refused(dir: &Path, args: &[&str], expected: &str) {
+    let output = compare(dir, args);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
+    assert!(stderr.contains(expected), "{args:?}: {stderr}");
+    assert!(
+        output.stdout.is_empty(),
+        "{args:?}: nothing is printed first"
+    );
+}
+
 #[test]
 fn a_difference_image_may_not_replace_an_input() {
     let dir = folder("input");
     let before = fs::read(dir.join("reference.exr")).unwrap();
     for input in ["reference.exr", "./image.exr"] {
-        let output = compare(&dir, &["--difference", input]);
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        assert_eq!(output.status.code(), Some(2), "{stderr}");
-        assert!(
-            stderr.contains("one of the images read; writing it would destroy it"),
-            "{stderr}"
+        assert_refused(
+            &dir,
+            &["--difference", input],
+            "one of the images read; writing it would destroy it",
         );
-        assert!(output.stdout.is_empty(), "nothing is compared first");
     }
     assert_eq!(fs::read(dir.join("reference.exr")).unwrap(), before);
     let written = compare(&dir, &["--difference", "difference.png"]);
@@ -53,14 +64,11 @@ fn a_difference_image_may_not_replace_an_input() {
 #[test]
 fn a_difference_image_that_cannot_be_written_is_refused_first() {
     let dir = folder("unwritable");
-    let output = compare(&dir, &["--difference", "missing/difference.png"]);
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert_eq!(output.status.code(), Some(2), "{stderr}");
-    assert!(
-        stderr.contains("the folder missing does not exist"),
-        "{stderr}"
+    assert_refused(
+        &dir,
+        &["--difference", "missing/difference.png"],
+        "the folder missing does not exist",
     );
-    assert!(output.stdout.is_empty(), "nothing is compared first");
     fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -91,14 +99,7 @@ fn bad_inputs_and_thresholds_are_refused_before_any_figure() {
             "--z-threshold must be a positive number, not 0",
         ),
     ] {
-        let output = compare(&dir, args);
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
-        assert!(stderr.contains(expected), "{args:?}: {stderr}");
-        assert!(
-            output.stdout.is_empty(),
-            "{args:?}: nothing is printed first"
-        );
+        assert_refused(&dir, args, expected);
     }
     fs::remove_dir_all(&dir).unwrap();
 }

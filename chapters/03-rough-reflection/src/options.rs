@@ -16,7 +16,7 @@ pub struct RoughReflectionFlags {
     #[arg(long, value_enum)]
     pub gloss_estimator: Option<GlossEstimator>,
     /// Rays per rough hit, a perfect square k² (the 2005 project's 16 = 4x4), traced at every rough hit; default one per camera sample, stratified across the pixel; overrides the scene.
-    #[arg(long, allow_negative_numbers = true, value_parser = common::cli::usage::whole_number::<u32>)]
+    #[arg(long, value_parser = common::cli::usage::whole_number::<u32>)]
     pub gloss_rays: Option<u32>,
 }
 
@@ -64,14 +64,9 @@ impl Strategy for RoughReflectionFlags {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::{Args, FromArgMatches};
 
     fn parse(flags: &[&str]) -> Result<RoughReflectionFlags, String> {
-        let command = RoughReflectionFlags::augment_args(clap::Command::new("rough-reflection"));
-        let matches = command
-            .try_get_matches_from(std::iter::once("rough-reflection").chain(flags.iter().copied()))
-            .map_err(|e| e.to_string())?;
-        RoughReflectionFlags::from_arg_matches(&matches).map_err(|e| e.to_string())
+        common::check::try_parse_flags("rough-reflection", flags)
     }
 
     #[test]

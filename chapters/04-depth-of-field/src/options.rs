@@ -18,16 +18,16 @@ pub struct DepthOfFieldFlags {
     #[command(flatten)]
     pub rough_reflection: RoughReflectionFlags,
     /// Lens positions per pixel in a fixed k x k pattern, a perfect square dividing spp (the 2005 project's 16 = 4x4); default one point per camera sample from the sampler's lens dimension. Overrides the scene's [render] lens_samples.
-    #[arg(long, allow_negative_numbers = true, value_parser = common::cli::usage::whole_number::<u32>)]
+    #[arg(long, value_parser = common::cli::usage::whole_number::<u32>)]
     pub lens_samples: Option<u32>,
     /// How the lens points are placed, if not as the render's --sampler; overrides the scene's [render] lens_sampler.
     #[arg(long, value_enum)]
     pub lens_sampler: Option<SamplerKind>,
     /// Thin-lens aperture radius in metres (0 is a pinhole); replaces the scene's lens by a thin lens.
-    #[arg(long, allow_negative_numbers = true, value_parser = common::cli::usage::real_number)]
+    #[arg(long, value_parser = common::cli::usage::real_number::<f32>)]
     pub aperture_radius: Option<f32>,
     /// Thin-lens distance to the plane of focus in metres, along the view axis; replaces the scene's lens by a thin lens.
-    #[arg(long, allow_negative_numbers = true, value_parser = common::cli::usage::real_number)]
+    #[arg(long, value_parser = common::cli::usage::real_number::<f32>)]
     pub focus_distance: Option<f32>,
     /// Thin-lens aperture shape; replaces the scene's lens by a thin lens.
     #[arg(long, value_enum)]
@@ -114,14 +114,9 @@ impl Strategy for DepthOfFieldFlags {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::{Args, FromArgMatches};
 
     fn parse(flags: &[&str]) -> Result<DepthOfFieldFlags, String> {
-        let command = DepthOfFieldFlags::augment_args(clap::Command::new("depth-of-field"));
-        let matches = command
-            .try_get_matches_from(std::iter::once("depth-of-field").chain(flags.iter().copied()))
-            .map_err(|e| e.to_string())?;
-        DepthOfFieldFlags::from_arg_matches(&matches).map_err(|e| e.to_string())
+        common::check::try_parse_flags("depth-of-field", flags)
     }
 
     #[test]

@@ -58,17 +58,17 @@ struct Args {
     /// The difference drawn red, fixed: use the same value for two images to
     /// compare their difference images. Default: this image's largest
     /// difference (absolute and log views) or 1, an error of 100% (relative view).
-    #[arg(long, requires = "difference", allow_negative_numbers = true,
-          value_parser = common::cli::usage::real_number)]
+    #[arg(long, requires = "difference",
+          value_parser = common::cli::usage::real_number::<f32>)]
     scale: Option<f32>,
     /// Exit with status 1 if the chosen metric is above this value (0 or more).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long)]
     threshold: Option<f64>,
     /// The metric `--threshold` applies to.
     #[arg(long, value_enum, default_value_t = Metric::Mre)]
     metric: Metric,
     /// The |z| beyond which a pixel-channel fails the z-test (positive).
-    #[arg(long, default_value_t = common::check::Z_THRESHOLD, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = common::check::Z_THRESHOLD)]
     z_threshold: f64,
 }
 

@@ -34,9 +34,17 @@ pub fn parse_flags<F: clap::Args + clap::FromArgMatches>(
     binary: &'static str,
     flags: &[&str],
 ) -> F {
-    let command = F::augment_args(clap::Command::new(binary));
+    try_parse_flags(binary, flags).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// [`parse_flags`], or clap's message if the flags are refused.
+pub fn try_parse_flags<F: clap::Args + clap::FromArgMatches>(
+    binary: &'static str,
+    flags: &[&str],
+) -> Result<F, String> {
+    let command = crate::cli::usage::course_command(F::augment_args(clap::Command::new(binary)));
     let matches = command
         .try_get_matches_from(std::iter::once(binary).chain(flags.iter().copied()))
-        .unwrap_or_else(|e| panic!("{e}"));
-    F::from_arg_matches(&matches).unwrap_or_else(|e| panic!("{e}"))
+        .map_err(|e| e.to_string())?;
+    F::from_arg_matches(&matches).map_err(|e| e.to_string())
 }

@@ -22,7 +22,7 @@ mod settings;
 mod snapshot;
 
 pub use batch_means::{BATCHES, batch_seed, render_in_batches, try_render_in_batches};
-pub use chapter_binary::{parse_flags, run_tiny_render};
+pub use chapter_binary::{parse_flags, run_tiny_render, try_parse_flags};
 pub use random_spheres::{random_spheres, rays_into_cube};
 pub use reference::{
     MAX_MEAN_RELATIVE_ERROR, MAX_MEAN_Z_SQUARED, MEAN_Z_SIGMAS, MIN_Z_PASS_RATE,

@@ -24,10 +24,28 @@ pub fn parsed<T: Parser>() -> T {
 
 /// [`parsed`], for a command built at run time.
 pub fn matched(command: Command) -> ArgMatches {
-    command
-        .styles(Styles::plain())
+    course_command(command)
         .try_get_matches()
         .unwrap_or_else(|error| exit_with(error))
+}
+
+/// `command` as every binary of the course parses it: without clap's
+/// colours, and taking a value that looks like a negative number
+/// (`--width -5`) as the flag's value, for the flag's own parser to refuse
+/// in words ([`whole_number`]). Left to clap, `-5` would be an unknown flag
+/// of its own, and clap would suggest writing `-- -5`, which would pass it
+/// as the scene's path. Tests that parse a chapter's flags go through it
+/// too (`check::try_parse_flags`), so they parse as the
+/// binary does.
+pub fn course_command(command: Command) -> Command {
+    command.styles(Styles::plain()).mut_args(|arg| {
+        // clap allows negative numbers only on flags that take a value.
+        if arg.get_action().takes_values() {
+            arg.allow_negative_numbers(true)
+        } else {
+            arg
+        }
+    })
 }
 
 /// Prints `error` and exits with its status: help and the version as clap
@@ -49,9 +67,8 @@ pub fn exit_with(error: clap::Error) -> ! {
 /// own parser, which clap would call, says "invalid digit found in string"
 /// of `-1` and of `16x` alike; this says what was expected. The flag's own
 /// range (1 to 65536 samples, say) is checked with the scene's values,
-/// which may set the same settings. A flag parsed by it must allow
-/// negative numbers, or clap takes `-1` for a flag of its own and suggests
-/// writing `-- -1`, which would pass it as the scene's path.
+/// which may set the same settings. A negative number reaches it because
+/// every command allows them ([`course_command`]).
 pub fn whole_number<T>(text: &str) -> Result<T, String>
 where
     T: std::str::FromStr<Err = std::num::ParseIntError> + num_traits::Bounded + std::fmt::Display,
@@ -72,17 +89,21 @@ where
 /// of `0,05`, and reads `1e40` as infinity, which the flag's range check
 /// would then report as "got inf", a value nobody typed. `nan` and `inf`,
 /// written as such, pass through to that check.
-pub fn real_number(text: &str) -> Result<f32, String> {
-    let value: f32 = text
+pub fn real_number<T>(text: &str) -> Result<T, String>
+where
+    T: std::str::FromStr + num_traits::Float + std::fmt::LowerExp,
+{
+    let value: T = text
         .trim()
         .parse()
         .map_err(|_| "expected a number, such as 0.05 or 2e-3".to_string())?;
     let written_infinite = text.trim().trim_start_matches(['+', '-']).to_lowercase();
     if value.is_infinite() && !matches!(written_infinite.as_str(), "inf" | "infinity") {
         return Err(format!(
-            "{} is too large: it is read as a 32-bit float, whose largest magnitude is {:e}",
+            "{} is too large: it is read as a {}-bit float, whose largest magnitude is {:e}",
             text.trim(),
-            f32::MAX
+            8 * std::mem::size_of::<T>(),
+            T::max_value()
         ));
     }
     Ok(value)
@@ -110,23 +131,25 @@ mod tests {
 
     #[test]
     fn real_numbers_beyond_f32_are_refused_as_written() {
-        assert_eq!(real_number("0.05"), Ok(0.05));
-        assert_eq!(real_number("-1"), Ok(-1.0));
+        assert_eq!(real_number::<f32>("0.05"), Ok(0.05));
+        assert_eq!(real_number::<f32>("-1"), Ok(-1.0));
         // Written as such, infinity and NaN reach the flag's range check.
-        assert_eq!(real_number("inf"), Ok(f32::INFINITY));
-        assert!(real_number("nan").unwrap().is_nan());
+        assert_eq!(real_number::<f32>("inf"), Ok(f32::INFINITY));
+        assert!(real_number::<f32>("nan").unwrap().is_nan());
         assert!(
-            real_number("1e40")
+            real_number::<f32>("1e40")
                 .unwrap_err()
                 .starts_with("1e40 is too large")
         );
         assert!(
-            real_number("-1e40")
+            real_number::<f32>("-1e40")
                 .unwrap_err()
                 .starts_with("-1e40 is too large")
         );
+        // In f64, the same number is in range.
+        assert_eq!(real_number::<f64>("1e40"), Ok(1e40));
         assert_eq!(
-            real_number("0,05").unwrap_err(),
+            real_number::<f32>("0,05").unwrap_err(),
             "expected a number, such as 0.05 or 2e-3"
         );
     }

@@ -69,12 +69,12 @@ fn format_of(bytes: &[u8]) -> Option<&'static str> {
 /// Why a file that should be `expected` ("a PNG image") is not: it is
 /// empty, or another format, or neither that nor any format known here.
 fn not_the_format(path: &Path, expected: &str) -> String {
-    match first_bytes(path) {
-        Some((0, _)) => "the file is empty".into(),
-        Some((_, bytes)) => match format_of(&bytes) {
-            Some(found) => format!("it is not {expected}: the file holds {found}"),
-            None => format!("it is not {expected}: its first bytes are not the format's signature"),
-        },
+    let first = first_bytes(path);
+    if let Some((0, _)) = first {
+        return "the file is empty".into();
+    }
+    match first.and_then(|(_, bytes)| format_of(&bytes)) {
+        Some(found) => format!("it is not {expected}: the file holds {found}"),
         None => format!("it is not {expected}: its first bytes are not the format's signature"),
     }
 }

@@ -217,21 +217,20 @@ pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> 
             ))
         })
     };
+    // Neither format can be read from a pipe, which gives its bytes once: a
+    // PNG is opened twice, for its size and then for its pixels (the second
+    // read would find it "cut short"), and an EXR is read by seeking.
+    if crate::input_file::is_named_pipe(path) {
+        let why = match format {
+            ImageFormat::Png => {
+                "a PNG image to read must be a file (it is read twice, its size first)"
+            }
+            ImageFormat::Exr => "an EXR image must be a file",
+        };
+        return Err(fail(format!("it is a pipe; {why}")));
+    }
     match format {
         ImageFormat::Png => {
-            // Opened twice, for its size and then for its pixels, and a
-            // pipe gives its bytes only once: the second read would find
-            // the file "cut short".
-            let file = crate::input_file::open_for_reading(path)
-                .map_err(|e| fail(crate::os_errors::problem(&e)))?;
-            if crate::input_file::is_pipe(&file) {
-                return Err(fail(
-                    "it is a pipe; a PNG image to read must be a file (it is read twice, its \
-                     size first)"
-                        .into(),
-                ));
-            }
-            drop(file);
             let (width, height) = super::png::png_size(path).map_err(fail)?;
             if let Some(message) = too_large(width.into(), height.into()) {
                 return Err(message);
@@ -243,15 +242,11 @@ pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> 
         }
         ImageFormat::Exr => {
             use exr::prelude::{ReadChannels, ReadLayers, read};
-            // Opened without waiting, as every input is (`input_file`), and
-            // a pipe refused: EXR is read by seeking, which a pipe cannot.
+            // Opened without waiting, as every input is (`input_file`).
             let open = || {
-                let file = crate::input_file::open_for_reading(path)
-                    .map_err(|e| fail(crate::os_errors::problem(&e)))?;
-                if crate::input_file::is_pipe(&file) {
-                    return Err(fail("it is a pipe; an EXR image must be a file".into()));
-                }
-                Ok(std::io::BufReader::new(file))
+                crate::input_file::open_for_reading(path)
+                    .map(std::io::BufReader::new)
+                    .map_err(|e| fail(crate::os_errors::problem(&e)))
             };
             // The header first: its size bounds what the pixels will take.
             let problem = |e| fail(super::read_errors::exr_problem(path, e));

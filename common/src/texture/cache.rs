@@ -38,14 +38,8 @@ impl TextureCache {
             return Err(fail("it is a folder, not a PNG file".into()));
         }
         // A texture is opened twice, for its size and then for its texels,
-        // and a pipe gives its bytes only once. (`stat` does not wait for
-        // a writer as `open` would; the decoder opens without waiting too,
-        // through `input_file`.)
-        #[cfg(unix)]
-        if std::fs::metadata(path).is_ok_and(|m| {
-            use std::os::unix::fs::FileTypeExt;
-            m.file_type().is_fifo()
-        }) {
+        // and a pipe gives its bytes only once.
+        if crate::input_file::is_named_pipe(path) {
             return Err(fail(
                 "it is a named pipe, not a PNG file (a texture is read twice, so it must \
                  be a file)"

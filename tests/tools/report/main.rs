@@ -52,25 +52,25 @@ use std::process::ExitCode;
 )]
 struct Args {
     /// Only this chapter (1, 2, ...); default: every chapter.
-    #[arg(long, allow_negative_numbers = true, value_parser = common::cli::usage::whole_number::<u32>)]
+    #[arg(long, value_parser = common::cli::usage::whole_number::<u32>)]
     chapter: Option<u32>,
     /// Only the report of this name (e.g. chapter-2-soft-shadows-near).
     #[arg(long)]
     name: Option<String>,
     /// Samples per pixel to measure, comma separated.
-    #[arg(long, value_delimiter = ',', default_value = "1,4,16,64", allow_negative_numbers = true, value_parser = common::cli::usage::whole_number::<u32>)]
+    #[arg(long, value_delimiter = ',', default_value = "1,4,16,64", value_parser = common::cli::usage::whole_number::<u32>)]
     spp: Vec<u32>,
     /// Image width (default: the chapter's report size).
-    #[arg(long, allow_negative_numbers = true, value_parser = common::cli::usage::whole_number::<u32>)]
+    #[arg(long, value_parser = common::cli::usage::whole_number::<u32>)]
     width: Option<u32>,
     /// Image height (default: the chapter's report size).
-    #[arg(long, allow_negative_numbers = true, value_parser = common::cli::usage::whole_number::<u32>)]
+    #[arg(long, value_parser = common::cli::usage::whole_number::<u32>)]
     height: Option<u32>,
     /// Runs per measurement, 1 to 1000; the median time is kept.
     #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=MAX_RUNS))]
     runs: u32,
     /// Samples per pixel of the converged reference.
-    #[arg(long, default_value_t = 4096, allow_negative_numbers = true, value_parser = common::cli::usage::whole_number::<u32>)]
+    #[arg(long, default_value_t = 4096, value_parser = common::cli::usage::whole_number::<u32>)]
     reference_spp: u32,
     /// Write the reports into this directory instead of target/reports/.
     #[arg(long, value_name = "DIR", conflicts_with = "book")]
