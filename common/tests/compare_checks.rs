@@ -98,6 +98,10 @@ fn bad_inputs_and_thresholds_are_refused_before_any_figure() {
             &["--z-threshold", "0"],
             "--z-threshold must be a positive number, not 0",
         ),
+        (
+            &["--threshold", "abc"],
+            "expected a number, such as 0.05 or 2e-3",
+        ),
     ] {
         assert_refused(&dir, args, expected);
     }

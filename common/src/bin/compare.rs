@@ -62,13 +62,14 @@ struct Args {
           value_parser = common::cli::usage::real_number::<f32>)]
     scale: Option<f32>,
     /// Exit with status 1 if the chosen metric is above this value (0 or more).
-    #[arg(long)]
+    #[arg(long, value_parser = common::cli::usage::real_number::<f64>)]
     threshold: Option<f64>,
     /// The metric `--threshold` applies to.
     #[arg(long, value_enum, default_value_t = Metric::Mre)]
     metric: Metric,
     /// The |z| beyond which a pixel-channel fails the z-test (positive).
-    #[arg(long, default_value_t = common::check::Z_THRESHOLD)]
+    #[arg(long, default_value_t = common::check::Z_THRESHOLD,
+          value_parser = common::cli::usage::real_number::<f64>)]
     z_threshold: f64,
 }
 
