@@ -87,7 +87,7 @@ impl Scene {
         if !self.rectangle_lights.is_empty() {
             features.push(SceneFeature::RectangleLights);
         }
-        if self.materials.iter().any(|material| material.is_rough()) {
+        if self.used_materials().any(|material| material.is_rough()) {
             features.push(SceneFeature::RoughReflection);
         }
         if self.camera.lens.is_some_and(|lens| !lens.is_pinhole()) {
@@ -97,6 +97,19 @@ impl Scene {
             features.push(SceneFeature::Motion);
         }
         features
+    }
+
+    /// The materials some shape is made of. A material no shape uses is
+    /// never rendered, so it asks for no chapter: a scene cut down from a
+    /// later chapter's, its rough spheres deleted, renders in chapter 1
+    /// even if their material is still defined.
+    fn used_materials(&self) -> impl Iterator<Item = &crate::material::Material> {
+        let ids = (self.spheres.iter().map(|shape| shape.material))
+            .chain(self.planes.iter().map(|shape| shape.material))
+            .chain(self.rectangles.iter().map(|shape| shape.material))
+            .chain(self.triangles.iter().map(|shape| shape.material))
+            .chain(self.moving.iter().map(|shape| shape.material));
+        ids.map(|id| self.material(id))
     }
 
     /// The first feature a chapter-`chapter` renderer cannot render, if any.
@@ -148,6 +161,30 @@ mod tests {
             assert_eq!(feature.binary(), "rough-reflection");
             assert!(feature.to_string().contains("mirror_exponent"));
         }
+    }
+
+    /// A rough material that no shape uses asks for no chapter, and the
+    /// message about one that is used points at the used one's exponent,
+    /// not at an unused material's earlier in the file.
+    #[test]
+    fn only_a_used_rough_material_needs_chapter_3() {
+        let source = |material: &str| {
+            format!(
+                "[camera]\neye = [0, 1, -5]\nlook_at = [0, 1, 0]\nfov = 40\n\
+                 [materials.spare]\nmirror = 1\nmirror_exponent = 50\n\
+                 [materials.plain]\nalbedo = 0.5\n\
+                 [materials.rough]\nmirror = 1\ntransmission_exponent = 80\n\
+                 [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"{material}\"\n"
+            )
+        };
+        let unused = Scene::parse(&source("plain"), Path::new("m.toml")).unwrap();
+        assert_eq!(unused.required_chapter(), 1);
+        let text = source("rough");
+        let used = Scene::parse(&text, Path::new("m.toml")).unwrap();
+        assert_eq!(used.required_chapter(), 3);
+        let span = locate::feature_span(&text, SceneFeature::RoughReflection)
+            .expect("the used material's exponent");
+        assert_eq!(&text[span], "transmission_exponent");
     }
 
     #[test]

@@ -92,6 +92,9 @@ pub fn field_span(source: &str, table: Range<usize>, field: &str) -> Option<Rang
     })
 }
 
+/// The arrays of tables that hold the scene's shapes.
+const SHAPE_ARRAYS: [&str; 4] = ["spheres", "planes", "rectangles", "triangles"];
+
 /// Where the scene file first asks for `feature`: the key that makes it
 /// need a later chapter (the first finite `mirror_exponent` or
 /// `transmission_exponent`, the lens's `aperture_radius` or `screen_lens`,
@@ -138,11 +141,34 @@ pub fn feature_span(source: &str, feature: SceneFeature) -> Option<Range<usize>>
             .iter()
             .find(|(key, _)| key.get_ref().as_ref() == "rectangle_lights")
             .map(|(key, _)| key.span()),
-        SceneFeature::RoughReflection => first_key(
-            tables_in("materials"),
-            &["mirror_exponent", "transmission_exponent"],
-            &|value| number(value).is_some_and(f64::is_finite),
-        ),
+        SceneFeature::RoughReflection => {
+            // Only a material some shape uses asks for the chapter
+            // (`Scene::features`).
+            let used: Vec<&str> = SHAPE_ARRAYS
+                .into_iter()
+                .flat_map(tables_in)
+                .filter_map(|shape| match shape.get("material")?.get_ref() {
+                    DeValue::String(name) => Some(name.as_ref()),
+                    _ => None,
+                })
+                .collect();
+            let materials = match root.get("materials").map(|value| value.get_ref()) {
+                Some(DeValue::Table(table)) => table
+                    .iter()
+                    .filter(|(name, _)| used.contains(&name.get_ref().as_ref()))
+                    .filter_map(|(_, value)| match value.get_ref() {
+                        DeValue::Table(inner) => Some(inner),
+                        _ => None,
+                    })
+                    .collect(),
+                _ => Vec::new(),
+            };
+            first_key(
+                materials,
+                &["mirror_exponent", "transmission_exponent"],
+                &|value| number(value).is_some_and(f64::is_finite),
+            )
+        }
         SceneFeature::DepthOfField => {
             let camera = match root.get("camera").map(|value| value.get_ref()) {
                 Some(DeValue::Table(table)) => vec![table],
@@ -151,10 +177,7 @@ pub fn feature_span(source: &str, feature: SceneFeature) -> Option<Range<usize>>
             first_key(camera, &["aperture_radius", "screen_lens"], &|_| true)
         }
         SceneFeature::Motion => {
-            let shapes = ["spheres", "planes", "rectangles", "triangles"]
-                .into_iter()
-                .flat_map(tables_in)
-                .collect();
+            let shapes = SHAPE_ARRAYS.into_iter().flat_map(tables_in).collect();
             first_key(shapes, &["velocity"], &|value| match value {
                 DeValue::Array(items) => items
                     .iter()
@@ -243,8 +266,8 @@ mod tests {
         let source = "[camera]\neye = [0, 1, -5]\naperture_radius = 0.1\n\
                       [materials.a]\nmirror_exponent = inf\n\
                       [materials.b]\nmirror = 1\ntransmission_exponent = 1_000\n\
-                      [[spheres]]\nvelocity = [0, 0.0, -0]\n\
-                      [[spheres]]\nvelocity = [0, 1e-3, 0]\n\
+                      [[spheres]]\nmaterial = \"a\"\nvelocity = [0, 0.0, -0]\n\
+                      [[spheres]]\nmaterial = \"b\"\nvelocity = [0, 1e-3, 0]\n\
                       [[rectangle_lights]]\ncorner = [0, 0, 0]\n";
         let found = |feature| {
             let span = feature_span(source, feature).expect("found");
