@@ -159,6 +159,11 @@ pub fn rewrite(message: &str, source: &str, span: Option<Range<usize>>) -> Strin
             message = format!("{toml_word}{tail}");
         }
     }
+    if message == "cannot recurse further; max recursion depth met" {
+        message = "arrays, inline tables or dotted keys are nested too deeply: no field \
+                   of a scene nests deeper than a triangle's `vertices`, an array of arrays"
+            .to_string();
+    }
     if message == "duplicate key" {
         let line_start = source[..at].rfind('\n').map_or(0, |i| i + 1);
         let line = here_line(source, line_start);

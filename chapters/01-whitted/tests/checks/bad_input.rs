@@ -70,7 +70,8 @@ const ROWS: &[Row] = &[
         scene: Some(concat!(
             valid!(),
             "[materials.rough]\nmirror = 1\nmirror_exponent = inf\n\
-             [materials.rougher]\nmirror = 1\nmirror_exponent = 50\n"
+             [materials.rougher]\nmirror = 1\nmirror_exponent = 50\n\
+             [[spheres]]\ncenter = [3, 1, 0]\nradius = 1\nmaterial = \"rougher\"\n"
         )),
         // At the finite exponent: an infinite one is a perfect mirror.
         stderr: &[
@@ -78,6 +79,17 @@ const ROWS: &[Row] = &[
             "| mirror_exponent = 50",
             "cargo run --release -p rough-reflection",
         ],
+        ..DEFAULT
+    },
+    Row {
+        name: "unused_rough_material_renders",
+        // No shape is made of it, so nothing rough is rendered.
+        scene: Some(concat!(
+            valid!(),
+            "[materials.spare]\nmirror = 1\nmirror_exponent = 50\n"
+        )),
+        code: 0,
+        writes: Some("out.png"),
         ..DEFAULT
     },
     Row {
@@ -313,7 +325,7 @@ const ROWS: &[Row] = &[
         // stack, must stop it, and the snippet must not echo the line.
         scene: None,
         files: &[("deep_nesting.toml", Content::DeepNesting)],
-        stderr: &["SCENE:1:", "recursion", "..."],
+        stderr: &["SCENE:1:", "nested too deeply: no field of a scene", "..."],
         ..DEFAULT
     },
     Row {
