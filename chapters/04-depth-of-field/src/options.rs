@@ -161,6 +161,9 @@ mod tests {
             (&["--lens-samples", "64"], "multiple of lens_samples"),
             (&["--aperture-radius", "-1"], "--aperture-radius"),
             (&["--aperture-radius", "inf"], "--aperture-radius"),
+            // A value with a hyphen is the flag's, not a flag `-i` of its own.
+            (&["--aperture-radius", "-inf"], "up to 1e12, got -inf"),
+            (&["--focus-distance", "-nan"], "above 0 up to 1e12, got NaN"),
             (&["--focus-distance", "0"], "--focus-distance"),
             (&["--focus-distance", "1e13"], "--focus-distance"),
             // Repeated as written, not as 38 digits.

@@ -34,18 +34,43 @@ pub fn matched(command: Command) -> ArgMatches {
 /// (`--width -5`) as the flag's value, for the flag's own parser to refuse
 /// in words ([`whole_number`]). Left to clap, `-5` would be an unknown flag
 /// of its own, and clap would suggest writing `-- -5`, which would pass it
-/// as the scene's path. Tests that parse a chapter's flags go through it
-/// too (`check::try_parse_flags`), so they parse as the
-/// binary does.
+/// as the scene's path. A flag whose value is a number takes any value
+/// that starts with a hyphen: `--aperture-radius -inf` is then refused by
+/// the flag's range check, not as an unknown flag `-i`, and
+/// `--spp --quiet` as "expected a whole number". A flag that names a file
+/// does not, so that `-o --quiet` cannot write a file named `--quiet`.
+/// Tests that parse a chapter's flags go through it too
+/// (`check::try_parse_flags`), so they parse as the binary does.
 pub fn course_command(command: Command) -> Command {
     command.styles(Styles::plain()).mut_args(|arg| {
         // clap allows negative numbers only on flags that take a value.
-        if arg.get_action().takes_values() {
-            arg.allow_negative_numbers(true)
-        } else {
+        if !arg.get_action().takes_values() {
             arg
+        } else if takes_a_number(&arg) {
+            arg.allow_hyphen_values(true)
+        } else {
+            arg.allow_negative_numbers(true)
         }
     })
+}
+
+/// True if `arg`'s value is parsed into one of Rust's number types.
+fn takes_a_number(arg: &clap::Arg) -> bool {
+    use std::any::TypeId;
+    let parsed = arg.get_value_parser().type_id();
+    [
+        TypeId::of::<f32>(),
+        TypeId::of::<f64>(),
+        TypeId::of::<u8>(),
+        TypeId::of::<u16>(),
+        TypeId::of::<u32>(),
+        TypeId::of::<u64>(),
+        TypeId::of::<usize>(),
+        TypeId::of::<i32>(),
+        TypeId::of::<i64>(),
+    ]
+    .iter()
+    .any(|number| parsed == *number)
 }
 
 /// Prints `error` and exits with its status: help and the version as clap
@@ -79,9 +104,23 @@ where
         IntErrorKind::PosOverflow => {
             format!("{text} is too large: it can be at most {}", T::max_value())
         }
-        _ if text.starts_with('-') => "expected a whole number, not a negative one".to_string(),
+        _ if is_a_flag(text) => format!("expected a whole number, {}", flag_instead(text)),
+        _ if text.starts_with('-') && text[1..].bytes().all(|b| b.is_ascii_digit()) => {
+            "expected a whole number, not a negative one".to_string()
+        }
         _ => "expected a whole number, written in the digits 0 to 9".to_string(),
     })
+}
+
+/// True if a number flag's value is the next flag (`--spp --quiet`): the
+/// flag's own value was left out.
+fn is_a_flag(text: &str) -> bool {
+    text.starts_with("--")
+}
+
+/// What the message says of a flag found where a number was expected.
+fn flag_instead(text: &str) -> String {
+    format!("but {text} is a flag: the value is missing")
 }
 
 /// Parses a length or another real number given on the command line
@@ -93,6 +132,9 @@ pub fn real_number<T>(text: &str) -> Result<T, String>
 where
     T: std::str::FromStr + num_traits::Float + std::fmt::LowerExp,
 {
+    if is_a_flag(text) {
+        return Err(format!("expected a number, {}", flag_instead(text)));
+    }
     let value: T = text
         .trim()
         .parse()
@@ -119,6 +161,10 @@ mod tests {
         let refused = |text: &str| whole_number::<u32>(text).unwrap_err();
         assert_eq!(refused("-1"), "expected a whole number, not a negative one");
         assert_eq!(
+            refused("-inf"),
+            "expected a whole number, written in the digits 0 to 9"
+        );
+        assert_eq!(
             refused("16x"),
             "expected a whole number, written in the digits 0 to 9"
         );
@@ -127,6 +173,58 @@ mod tests {
             refused("99999999999"),
             "99999999999 is too large: it can be at most 4294967295"
         );
+    }
+
+    /// A number flag takes `-inf` and even `--quiet` as its value, for its
+    /// own parser to judge; a path flag does not take `--quiet`.
+    #[test]
+    fn number_flags_take_values_that_start_with_a_hyphen() {
+        let command = || {
+            course_command(
+                Command::new("t")
+                    .arg(
+                        clap::Arg::new("radius")
+                            .long("radius")
+                            .value_parser(real_number::<f32>),
+                    )
+                    .arg(
+                        clap::Arg::new("spp")
+                            .long("spp")
+                            .value_parser(whole_number::<u32>),
+                    )
+                    .arg(
+                        clap::Arg::new("out")
+                            .short('o')
+                            .value_parser(clap::value_parser!(std::path::PathBuf)),
+                    )
+                    .arg(
+                        clap::Arg::new("quiet")
+                            .long("quiet")
+                            .action(clap::ArgAction::SetTrue),
+                    ),
+            )
+        };
+        let matches = command()
+            .try_get_matches_from(["t", "--radius", "-inf", "-o", "-5"])
+            .expect("parses");
+        assert_eq!(matches.get_one::<f32>("radius"), Some(&f32::NEG_INFINITY));
+        assert_eq!(
+            matches.get_one::<std::path::PathBuf>("out"),
+            Some(&std::path::PathBuf::from("-5"))
+        );
+        let refused = command()
+            .try_get_matches_from(["t", "--spp", "--quiet"])
+            .unwrap_err()
+            .to_string();
+        assert!(
+            refused
+                .contains("expected a whole number, but --quiet is a flag: the value is missing"),
+            "{refused}"
+        );
+        let refused = command()
+            .try_get_matches_from(["t", "-o", "--quiet"])
+            .unwrap_err();
+        assert_ne!(refused.kind(), ErrorKind::ValueValidation, "{refused}");
     }
 
     #[test]

@@ -1402,6 +1402,18 @@ const ROWS: &[Row] = &[
         ],
         ..DEFAULT
     },
+    // A number flag takes the next flag as its value, and says that the
+    // value is missing, where clap said "a value is required" for some
+    // flags and took `-inf` for an unknown flag `-i` on others.
+    Row {
+        name: "spp_without_its_value",
+        args: &["SCENE", "-o", "DIR/out.png", "--spp", "--quiet"],
+        code: 2,
+        stderr: &[
+            "invalid value '--quiet' for '--spp <SPP>': expected a whole number, but --quiet is a flag: the value is missing",
+        ],
+        ..DEFAULT
+    },
     Row {
         name: "spp_beyond_its_type",
         args: &["SCENE", "-o", "DIR/out.png", "--spp", "99999999999"],
