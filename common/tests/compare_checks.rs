@@ -102,8 +102,36 @@ fn bad_inputs_and_thresholds_are_refused_before_any_figure() {
             &["--threshold", "abc"],
             "expected a number, such as 0.05 or 2e-3",
         ),
+        // A hyphen begins the value of a number flag, not a flag `-i`.
+        (
+            &["--difference", "d.png", "--scale", "-inf"],
+            "--scale must be a positive number, not -inf",
+        ),
+        (
+            &["--threshold", "--quiet"],
+            "expected a number, but --quiet is a flag: the value is missing",
+        ),
     ] {
         assert_refused(&dir, args, expected);
     }
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+/// An input whose name gives no format is called an image, not "the
+/// output": `compare` reads it.
+#[test]
+fn an_input_of_unknown_format_is_named_as_an_image() {
+    let dir = folder("format");
+    let output = Command::new(env!("CARGO_BIN_EXE_compare"))
+        .args(["image.exr", "photo.jpg"])
+        .current_dir(&dir)
+        .output()
+        .expect("the compare binary runs");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("photo.jpg: an image's name must end in .png or .exr"),
+        "{stderr}"
+    );
     fs::remove_dir_all(&dir).unwrap();
 }

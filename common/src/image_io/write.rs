@@ -29,7 +29,7 @@ impl ImageFormat {
             Some("png") => Ok(Self::Png),
             Some("exr") => Ok(Self::Exr),
             _ => Err(format!(
-                "cannot tell the image format of {}: the output must end in .png or .exr",
+                "cannot tell the image format of {}: an image's name must end in .png or .exr",
                 shortened_path(path)
             )),
         }
@@ -437,5 +437,7 @@ mod tests {
     fn unknown_extensions_are_refused() {
         let message = ImageFormat::from_path(Path::new("out.jpg")).unwrap_err();
         assert!(message.contains(".png or .exr"));
+        // The same check serves the images `compare` reads: not "the output".
+        assert!(!message.contains("output"), "{message}");
     }
 }
