@@ -166,10 +166,18 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
         ..base
     };
     // Checked before the reference, which may take minutes: an image too
-    // large to allocate would otherwise end in a panic inside the render.
+    // large to allocate would otherwise end in a panic inside the render,
+    // and an spp out of range was skipped, strategy by strategy.
     base.check()
         .and_then(|()| reference_settings.check())
+        .and_then(|()| {
+            args.spp
+                .iter()
+                .try_for_each(|&spp| RenderSettings { spp, ..base }.check())
+        })
         .map_err(|message| format!("invalid report settings: {message}"))?;
+    let out = args.out();
+    prepare_output_folder(&out, chapter.name)?;
     let reference = reference(chapter, &scene, &reference_settings)?;
     let mut rows = Vec::new();
     for strategy in (chapter.strategies)() {
@@ -195,8 +203,6 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
          Reproduce: `cargo run --release -p tools --bin report -- --chapter {}`.",
         chapter.scene, width, height, args.runs, args.reference_spp, chapter.number
     );
-    let out = args.out();
-    std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
     let write = |extension: &str, text: String| {
         common::image_io::write_atomically(
             &out.join(format!("{}.{extension}", chapter.name)),
@@ -231,6 +237,26 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
         eprintln!("wrote {}/{name}.{{csv,md}}", out.display());
     }
     Ok(())
+}
+
+/// Creates the folder the reports go to, if need be, and checks that the
+/// report `name` can be written there: before any measurement, which may
+/// take an hour, rather than after it.
+fn prepare_output_folder(out: &Path, name: &str) -> Result<(), String> {
+    if out.exists() && !out.is_dir() {
+        return Err(format!(
+            "cannot write the reports into {}: it is a file, not a folder",
+            common::printable::shortened_path(out)
+        ));
+    }
+    std::fs::create_dir_all(out).map_err(|e| {
+        format!(
+            "cannot create the report folder {}: {}",
+            common::printable::shortened_path(out),
+            common::os_errors::problem(&e)
+        )
+    })?;
+    common::image_io::check_can_write(&out.join(format!("{name}.md")))
 }
 
 fn main() -> ExitCode {
@@ -285,5 +311,36 @@ mod tests {
                 .contains("spp must be between")
         );
         assert!(Args::try_parse_from(["report", "--runs", "0"]).is_err());
+        // Every spp measured is checked, not skipped strategy by strategy.
+        let args = Args::try_parse_from(["report", "--spp", "4,0"]).unwrap();
+        let message = report(whitted, &args).unwrap_err();
+        assert!(
+            message.contains("spp must be between 1 and 65536, got 0"),
+            "{message}"
+        );
+    }
+
+    /// A report folder that cannot be made is refused, with its path and
+    /// why, before the reference is read or rendered; it was found after
+    /// the whole measurement, as "Not a directory (os error 20)".
+    #[test]
+    fn an_unusable_report_folder_is_refused_first() {
+        let file = std::env::temp_dir().join(format!("report-out-{}", std::process::id()));
+        std::fs::write(&file, "a file, not a folder").unwrap();
+        let inside = file.join("reports");
+        let chapters = chapters::all();
+        let whitted = chapters.iter().find(|c| c.number == 1).expect("chapter 1");
+        let out = inside.to_str().unwrap();
+        let args = Args::try_parse_from(["report", "--out", out]).unwrap();
+        let message = report(whitted, &args).unwrap_err();
+        assert!(
+            message.starts_with("cannot create the report folder")
+                && message.contains("a part of the path is a file, not a folder"),
+            "{message}"
+        );
+        let args = Args::try_parse_from(["report", "--out", file.to_str().unwrap()]).unwrap();
+        let message = report(whitted, &args).unwrap_err();
+        assert!(message.ends_with("it is a file, not a folder"), "{message}");
+        std::fs::remove_file(&file).unwrap();
     }
 }
