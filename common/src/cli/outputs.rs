@@ -83,6 +83,26 @@ fn check_writable(flag: &str, output: &Path) -> Result<(), String> {
     check_can_write(output)
 }
 
+/// Creates `folder`, where a tool writes its figures or reports, if need
+/// be, and checks that `file` can be written in it: before the tool's work,
+/// which may take an hour, rather than after it.
+pub fn prepare_tool_folder(folder: &Path, file: &str) -> Result<(), String> {
+    if folder.exists() && !folder.is_dir() {
+        return Err(format!(
+            "cannot write into {}: it is a file, not a folder",
+            shortened_path(folder)
+        ));
+    }
+    std::fs::create_dir_all(folder).map_err(|e| {
+        format!(
+            "cannot create the folder {}: {}",
+            shortened_path(folder),
+            crate::os_errors::problem(&e)
+        )
+    })?;
+    check_can_write(&folder.join(file))
+}
+
 /// Checks an image that a tool writes beside what it reads (`compare`'s
 /// `--difference`), as [`check_outputs`] checks a render's: writable, of a
 /// known format, and none of `inputs`, which it would destroy.
@@ -146,6 +166,28 @@ pub fn check_outputs(
 mod tests {
     use super::*;
     use std::fs;
+
+    /// A tool's folder is made if missing, and refused, in words, if it is
+    /// a file or lies under one (the tools said "Not a directory (os error
+    /// 20)" or "File exists (os error 17)").
+    #[test]
+    fn a_tool_folder_is_made_or_refused_in_words() {
+        let dir = std::env::temp_dir().join(format!("drt-tool-folder-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&dir);
+        let nested = dir.join("a/b");
+        assert_eq!(prepare_tool_folder(&nested, "out.md"), Ok(()));
+        assert!(nested.is_dir());
+        let file = dir.join("file");
+        fs::write(&file, "x").unwrap();
+        let message = prepare_tool_folder(&file, "out.md").unwrap_err();
+        assert!(message.ends_with("it is a file, not a folder"), "{message}");
+        let message = prepare_tool_folder(&file.join("under"), "out.md").unwrap_err();
+        assert!(
+            message.ends_with("a part of the path is a file, not a folder"),
+            "{message}"
+        );
+        fs::remove_dir_all(&dir).unwrap();
+    }
 
     #[test]
     fn outputs_that_name_inputs_or_folders_are_refused() {

@@ -226,8 +226,8 @@ fn main() -> std::process::ExitCode {
         (None, true) => workspace.join("book/src/reports"),
         (None, false) => workspace.join("target/reports"),
     };
-    if let Err(e) = std::fs::create_dir_all(&folder) {
-        eprintln!("error: cannot create {}: {e}", folder.display());
+    if let Err(message) = common::cli::outputs::prepare_tool_folder(&folder, "acceleration.svg") {
+        eprintln!("error: {message}");
         return std::process::ExitCode::FAILURE;
     }
     let rows: Vec<Row> = COUNTS
@@ -256,8 +256,9 @@ fn main() -> std::process::ExitCode {
     ];
     for (name, text) in outputs {
         let path = folder.join(name);
-        if let Err(e) = std::fs::write(&path, text) {
-            eprintln!("error: cannot write {}: {e}", path.display());
+        // Atomically, as every output of the course: never half a table.
+        if let Err(message) = common::image_io::write_atomically(&path, text.as_bytes()) {
+            eprintln!("error: {message}");
             return std::process::ExitCode::FAILURE;
         }
         println!("wrote {}", path.display());

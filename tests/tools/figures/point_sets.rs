@@ -107,8 +107,8 @@ fn main() -> std::process::ExitCode {
         (None, true) => workspace.join("book/src/images/point-sets"),
         (None, false) => workspace.join("target/point-sets"),
     };
-    if let Err(e) = std::fs::create_dir_all(&folder) {
-        eprintln!("error: cannot create {}: {e}", folder.display());
+    if let Err(message) = common::cli::outputs::prepare_tool_folder(&folder, "independent.svg") {
+        eprintln!("error: {message}");
         return std::process::ExitCode::FAILURE;
     }
     for kind in SamplerKind::ALL {

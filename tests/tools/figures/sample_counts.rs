@@ -71,8 +71,7 @@ fn run(book: bool) -> Result<(), String> {
         (folder.clone(), folder)
     };
     for folder in [&images, &texts] {
-        std::fs::create_dir_all(folder)
-            .map_err(|e| format!("cannot create {}: {e}", folder.display()))?;
+        common::cli::outputs::prepare_tool_folder(folder, "adaptive-counts.txt")?;
     }
     let scene = Scene::load(&workspace.join(SCENE)).map_err(|e| e.to_string())?;
     let settings = RenderSettings {
@@ -97,8 +96,7 @@ fn run(book: bool) -> Result<(), String> {
     println!("wrote {}", image.display());
     let note = format!("Every pixel's pilot took {} of them.", pilot_spp(&settings));
     let text = texts.join("adaptive-counts.txt");
-    std::fs::write(&text, summary(&counts, &note))
-        .map_err(|e| format!("cannot write {}: {e}", text.display()))?;
+    common::image_io::write_atomically(&text, summary(&counts, &note).as_bytes())?;
     println!("wrote {}", text.display());
     Ok(())
 }

@@ -177,7 +177,7 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
         })
         .map_err(|message| format!("invalid report settings: {message}"))?;
     let out = args.out();
-    prepare_output_folder(&out, chapter.name)?;
+    common::cli::outputs::prepare_tool_folder(&out, &format!("{}.md", chapter.name))?;
     let reference = reference(chapter, &scene, &reference_settings)?;
     let mut rows = Vec::new();
     for strategy in (chapter.strategies)() {
@@ -237,26 +237,6 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
         eprintln!("wrote {}/{name}.{{csv,md}}", out.display());
     }
     Ok(())
-}
-
-/// Creates the folder the reports go to, if need be, and checks that the
-/// report `name` can be written there: before any measurement, which may
-/// take an hour, rather than after it.
-fn prepare_output_folder(out: &Path, name: &str) -> Result<(), String> {
-    if out.exists() && !out.is_dir() {
-        return Err(format!(
-            "cannot write the reports into {}: it is a file, not a folder",
-            common::printable::shortened_path(out)
-        ));
-    }
-    std::fs::create_dir_all(out).map_err(|e| {
-        format!(
-            "cannot create the report folder {}: {}",
-            common::printable::shortened_path(out),
-            common::os_errors::problem(&e)
-        )
-    })?;
-    common::image_io::check_can_write(&out.join(format!("{name}.md")))
 }
 
 fn main() -> ExitCode {
@@ -334,7 +314,7 @@ mod tests {
         let args = Args::try_parse_from(["report", "--out", out]).unwrap();
         let message = report(whitted, &args).unwrap_err();
         assert!(
-            message.starts_with("cannot create the report folder")
+            message.starts_with("cannot create the folder")
                 && message.contains("a part of the path is a file, not a folder"),
             "{message}"
         );
