@@ -202,6 +202,11 @@ done
 render motion-blur scenes/motion-seed-two-spheres.toml "$images/motion-seed-two-spheres.png"
 render motion-blur scenes/motion-soft-shadows.toml "$images/motion-soft-shadows.png"
 
+# Chapter 1's recursion page: what the ray tree's cut-offs save (timings: a
+# quiet machine, as for the reports).
+echo "measuring the ray tree's cut-offs..."
+cargo run --release -q -p tools --bin ray-tree -- --book
+
 # The sampling appendix: where each sampler puts one pixel's samples.
 echo "drawing the samplers' point sets..."
 cargo run --release -q -p tools --bin point-sets -- --book
