@@ -17,6 +17,7 @@
 use clap::Parser;
 use common::render::{Progress, Render};
 use common::scene::Scene;
+use common::stats::image_metrics;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use whitted::{RayTreeLimits, Whitted};
@@ -66,18 +67,8 @@ fn table(course: &Measured, whitted: &Measured, runs: u32, threads: usize) -> St
             rays.total() as f64 / m.seconds / 1e6
         )
     };
-    let (a, b) = (&course.render.film.pixels, &whitted.render.film.pixels);
-    let squared: f64 = a
-        .iter()
-        .zip(b)
-        .map(|(p, q)| ((*p - *q) * (*p - *q)).element_sum() as f64)
-        .sum();
-    let rmse = (squared / (3 * a.len()) as f64).sqrt();
-    let largest = a
-        .iter()
-        .zip(b)
-        .map(|(p, q)| (*p - *q).abs().max_element())
-        .fold(0.0f32, f32::max);
+    let apart = image_metrics(&course.render.film.pixels, &whitted.render.film.pixels);
+    let (rmse, largest) = (apart.rmse, apart.max_abs_difference);
     let saved = 1.0 - course.render.rays.total() as f64 / whitted.render.rays.total() as f64;
     let faster = whitted.seconds / course.seconds;
     format!(
