@@ -284,6 +284,13 @@ fn texture(
             if path.trim().is_empty() {
                 return Err("`path` is empty; name a PNG file, relative to the scene file".into());
             }
+            // TOML can write one (`"\u0000"`), no file name can hold one, and
+            // the operating system's refusal would not say where it is.
+            if path.contains('\0') {
+                return Err(
+                    "`path` holds a NUL character (\\u0000), which no file name can hold".into(),
+                );
+            }
             let texels = cache
                 .load(&scene_dir.join(path))
                 .map_err(|e| e.to_string())?;

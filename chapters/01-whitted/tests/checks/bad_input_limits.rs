@@ -261,6 +261,14 @@ fn read_and_output_rows() -> Vec<Row> {
             stderr: &["SCENE:4:11: ", "`path` is empty"],
             ..DEFAULT
         },
+        // TOML writes a NUL as `\u0000`; the system's refusal ("file name
+        // contained an unexpected NUL byte") named no field.
+        Row {
+            name: "texture_path_with_a_nul",
+            scene: with("[textures.t]\nimage = { path = \"grid\\u0000.png\" }\n"),
+            stderr: &["SCENE:4:11: ", "`path` holds a NUL character (\\u0000)"],
+            ..DEFAULT
+        },
         Row {
             name: "texture_path_is_a_folder",
             scene: with("[textures.t]\nimage = { path = \".\" }\n"),
