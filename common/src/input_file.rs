@@ -107,6 +107,25 @@ pub fn is_named_pipe(path: &Path) -> bool {
     }
 }
 
+/// True if `path` names a device or a socket (`/dev/null`, a terminal, a
+/// disk), found without opening it: not a file whose bytes are an image,
+/// and `/dev/null` would read as an empty one, "cut short".
+pub fn is_device(path: &Path) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        std::fs::metadata(path).is_ok_and(|m| {
+            let kind = m.file_type();
+            kind.is_char_device() || kind.is_block_device() || kind.is_socket()
+        })
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = path;
+        false
+    }
+}
+
 /// Named pipes for the tests of every module that reads one.
 #[cfg(all(test, unix))]
 pub(crate) mod test_support {
@@ -131,6 +150,16 @@ mod tests {
     use super::*;
     use std::io::{Read, Write};
     use std::time::{Duration, Instant};
+
+    #[test]
+    fn devices_are_told_from_files() {
+        assert!(is_device(Path::new("/dev/null")));
+        let file = std::env::temp_dir().join(format!("drt-device-{}", std::process::id()));
+        std::fs::write(&file, "x").unwrap();
+        assert!(!is_device(&file));
+        assert!(!is_device(&file.with_extension("missing")));
+        std::fs::remove_file(&file).unwrap();
+    }
 
     #[test]
     fn a_named_pipe_without_a_writer_opens_at_once_and_reads_empty() {

@@ -229,6 +229,9 @@ pub fn read_linear_image(path: &Path) -> Result<(u32, u32, Vec<Vec3A>), String> 
         };
         return Err(fail(format!("it is a pipe; {why}")));
     }
+    if crate::input_file::is_device(path) {
+        return Err(fail("it is a device, not a file".into()));
+    }
     match format {
         ImageFormat::Png => {
             let (width, height) = super::png::png_size(path).map_err(fail)?;

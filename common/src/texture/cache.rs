@@ -46,6 +46,9 @@ impl TextureCache {
                     .into(),
             ));
         }
+        if crate::input_file::is_device(path) {
+            return Err(fail("it is a device, not a PNG file".into()));
+        }
         let key = path
             .canonicalize()
             .map_err(|e| fail(crate::os_errors::problem(&e)))?;

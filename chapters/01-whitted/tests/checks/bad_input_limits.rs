@@ -269,6 +269,14 @@ fn read_and_output_rows() -> Vec<Row> {
             stderr: &["SCENE:4:11: ", "`path` holds a NUL character (\\u0000)"],
             ..DEFAULT
         },
+        // /dev/null read as an empty file "cut short (an interrupted copy
+        // or download?)".
+        Row {
+            name: "texture_path_is_a_device",
+            scene: with("[textures.t]\nimage = { path = \"/dev/null\" }\n"),
+            stderr: &["SCENE:3:1: ", "/dev/null: it is a device, not a PNG file"],
+            ..DEFAULT
+        },
         Row {
             name: "texture_path_is_a_folder",
             scene: with("[textures.t]\nimage = { path = \".\" }\n"),
