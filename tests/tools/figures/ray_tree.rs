@@ -57,12 +57,13 @@ fn median(mut seconds: Vec<f64>) -> f64 {
 fn table(course: &Measured, whitted: &Measured, runs: u32, threads: usize) -> String {
     let row = |name: &str, m: &Measured| {
         let rays = &m.render.rays;
+        let millions = |count: u64| format!("{:.2} M", count as f64 / 1e6);
         format!(
             "| {name} | {} | {} | {} | {} | {:.3} s | {:.2} |\n",
-            rays.shadow,
-            rays.reflection,
-            rays.refraction,
-            rays.total(),
+            millions(rays.shadow),
+            millions(rays.reflection),
+            millions(rays.refraction),
+            millions(rays.total()),
             m.seconds,
             rays.total() as f64 / m.seconds / 1e6
         )
@@ -72,17 +73,19 @@ fn table(course: &Measured, whitted: &Measured, runs: u32, threads: usize) -> St
     let saved = 1.0 - course.render.rays.total() as f64 / whitted.render.rays.total() as f64;
     let faster = whitted.seconds / course.seconds;
     format!(
-        "| limits | shadow rays | reflection rays | refraction rays | all rays | time | Mrays/s |\n\
+        "| limits | shadow | reflection | refraction | all rays | time | Mrays/s |\n\
          | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n\
          {}{}\n\
-         `{SCENE}` at its own settings, {} camera rays, on {threads} threads; time: median \
-         of {runs} alternating renders of each. The course's limits cast {:.0}% fewer rays \
+         The course's limits stop at the depth limit, below a throughput of 1e-5 and at \
+         the ray budget; Whitted's at the depth limit only. `{SCENE}` at its own \
+         settings, {:.2} M camera rays, on {threads} threads; time: median of {runs} \
+         alternating renders of each. The course's limits cast {:.0}% fewer rays \
          and take {faster:.2}x less time; the two images differ by an RMSE of {rmse:.1e}, \
          at most {largest:.1e} in any pixel. Reproduce: \
          `cargo run --release -p tools --bin ray-tree`.\n",
-        row("course (depth, throughput, budget)", course),
-        row("Whitted's (depth only)", whitted),
-        course.render.rays.camera,
+        row("course", course),
+        row("Whitted's", whitted),
+        course.render.rays.camera as f64 / 1e6,
         100.0 * saved,
     )
 }
