@@ -17,7 +17,7 @@
 use clap::Parser;
 use common::render::{Progress, Render};
 use common::scene::Scene;
-use common::stats::image_metrics;
+use common::stats::{image_metrics, median};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use whitted::{RayTreeLimits, Whitted};
@@ -46,11 +46,6 @@ struct Args {
 struct Measured {
     render: Render,
     seconds: f64,
-}
-
-fn median(mut seconds: Vec<f64>) -> f64 {
-    seconds.sort_by(f64::total_cmp);
-    seconds[seconds.len() / 2]
 }
 
 /// The table: one row per kind of limits, then the images' difference.
@@ -124,7 +119,7 @@ fn run(args: &Args) -> Result<(), String> {
     }
     let [course, whitted] = [0, 1].map(|kind| Measured {
         render: renders[kind].take().expect("at least one run"),
-        seconds: median(std::mem::take(&mut times[kind])),
+        seconds: median(&mut times[kind]),
     });
     let text = table(&course, &whitted, args.runs, rayon::current_num_threads());
     print!("{text}");

@@ -65,9 +65,8 @@ fn cost(
         times.push(start.elapsed().as_secs_f64());
         rays = render.rays.reflection + render.rays.refraction;
     }
-    times.sort_by(f64::total_cmp);
     let samples = f64::from(settings.width * settings.height * settings.spp);
-    (rays as f64 / samples, times[times.len() / 2])
+    (rays as f64 / samples, common::stats::median(&mut times))
 }
 
 /// The cost of each form at each depth limit on `scene`, as markdown and

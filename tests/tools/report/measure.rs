@@ -77,8 +77,7 @@ pub fn measure(
         relative_mse += metrics.relative_mse / runs as f64;
         rays = render.rays.total();
     }
-    times.sort_by(f64::total_cmp);
-    let seconds = times[times.len() / 2];
+    let seconds = common::stats::median(&mut times);
     Measurement {
         strategy: strategy.name.clone(),
         spp: settings.spp,
