@@ -98,7 +98,7 @@ pub fn is_named_pipe(path: &Path) -> bool {
     #[cfg(unix)]
     {
         use std::os::unix::fs::FileTypeExt;
-        std::fs::metadata(path).is_ok_and(|m| m.file_type().is_fifo())
+        is_of_kind(path, |kind| kind.is_fifo())
     }
     #[cfg(not(unix))]
     {
@@ -114,8 +114,7 @@ pub fn is_device(path: &Path) -> bool {
     #[cfg(unix)]
     {
         use std::os::unix::fs::FileTypeExt;
-        std::fs::metadata(path).is_ok_and(|m| {
-            let kind = m.file_type();
+        is_of_kind(path, |kind| {
             kind.is_char_device() || kind.is_block_device() || kind.is_socket()
         })
     }
@@ -124,6 +123,13 @@ pub fn is_device(path: &Path) -> bool {
         let _ = path;
         false
     }
+}
+
+/// True if `path` exists and its kind of file (followed through links)
+/// passes `test`: `stat`, never `open`.
+#[cfg(unix)]
+fn is_of_kind(path: &Path, test: impl Fn(&std::fs::FileType) -> bool) -> bool {
+    std::fs::metadata(path).is_ok_and(|metadata| test(&metadata.file_type()))
 }
 
 /// Named pipes for the tests of every module that reads one.
