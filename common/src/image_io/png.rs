@@ -8,8 +8,9 @@
 //! build the rest of `image` (its colour management and pixel-format
 //! layers), which the course never needs.
 
+use std::cell::OnceCell;
 use std::fs::File;
-use std::io::{BufReader, Write};
+use std::io::{self, BufReader, Write};
 use std::path::Path;
 
 /// Encodes `rgb` (three sRGB bytes a pixel, row-major, top row first) as a
@@ -45,10 +46,22 @@ pub fn encode_rgb8_png_by_rows(
     height: u32,
     mut fill_row: impl FnMut(usize, &mut [u8]),
 ) -> Result<(), String> {
-    let fail = |e: png::EncodingError| match e {
-        // The file's own failure (a full disk), said as such.
-        png::EncodingError::IoError(e) => crate::os_errors::problem(&e),
-        e => format!("cannot encode the image: {e}"),
+    let file_failure = OnceCell::new();
+    let fail = |e: png::EncodingError| {
+        // The file's own failure (a full disk), said as such: as the
+        // writer saw it, since the png crate passes a failed write of its
+        // compressed stream on as a new error that keeps only the text.
+        if let Some(problem) = file_failure.get() {
+            return String::clone(problem);
+        }
+        match e {
+            png::EncodingError::IoError(e) => crate::os_errors::problem(&e),
+            e => format!("cannot encode the image: {e}"),
+        }
+    };
+    let writer = FirstFailure {
+        inner: writer,
+        failure: &file_failure,
     };
     let mut encoder = png::Encoder::new(writer, width, height);
     encoder.set_color(png::ColorType::Rgb);
@@ -64,6 +77,37 @@ pub fn encode_rgb8_png_by_rows(
     }
     stream.finish().map_err(fail)?;
     png.finish().map_err(fail)
+}
+
+/// A writer that remembers, in the course's words, the first error its
+/// inner writer returned. The png crate turns a failed write inside its
+/// compressed stream into an `io::Error` of kind `Other` holding only the
+/// text, "No space left on device (os error 28)", so that a full disk
+/// would otherwise be named in the system's words.
+struct FirstFailure<'a, W> {
+    inner: W,
+    failure: &'a OnceCell<String>,
+}
+
+impl<W: Write> FirstFailure<'_, W> {
+    fn noted<T>(&self, result: io::Result<T>) -> io::Result<T> {
+        result.inspect_err(|e| {
+            // Only the first: a later one may be a consequence of it.
+            let _ = self.failure.set(crate::os_errors::problem(e));
+        })
+    }
+}
+
+impl<W: Write> Write for FirstFailure<'_, W> {
+    fn write(&mut self, bytes: &[u8]) -> io::Result<usize> {
+        let result = self.inner.write(bytes);
+        self.noted(result)
+    }
+
+    fn flush(&mut self) -> io::Result<()> {
+        let result = self.inner.flush();
+        self.noted(result)
+    }
 }
 
 fn decoder(path: &Path, max_bytes: usize) -> Result<png::Decoder<BufReader<File>>, String> {
@@ -202,6 +246,44 @@ mod tests {
             [10, 200, 30, 0, 0, 0]
         );
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// Accepts `room` bytes, then fails as a full disk does.
+    struct FullDisk {
+        room: usize,
+    }
+
+    impl Write for FullDisk {
+        fn write(&mut self, bytes: &[u8]) -> io::Result<usize> {
+            if self.room == 0 {
+                return Err(io::Error::from(io::ErrorKind::StorageFull));
+            }
+            let taken = bytes.len().min(self.room);
+            self.room -= taken;
+            Ok(taken)
+        }
+
+        fn flush(&mut self) -> io::Result<()> {
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn a_full_disk_is_named_wherever_the_encoder_meets_it() {
+        // Noise does not compress, so the image data fills the disk, inside
+        // the png crate's compressed stream, as well as its header does.
+        let (width, height) = (64, 64);
+        let mut state = 1u32;
+        let noise: Vec<u8> = (0..3 * width * height)
+            .map(|_| {
+                state = state.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+                (state >> 24) as u8
+            })
+            .collect();
+        for room in [0, 40, 5000] {
+            let message = encode_rgb8_png(FullDisk { room }, width, height, &noise).unwrap_err();
+            assert_eq!(message, "the disk is full", "with room for {room} bytes");
+        }
     }
 
     #[test]
