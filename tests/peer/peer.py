@@ -32,6 +32,7 @@ import re
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -422,10 +423,25 @@ def main():
     print(table)
     stem = os.path.splitext(os.path.basename(args.scene))[0]
     path = os.path.join(out, f"peer-mitsuba-{stem}.md")
-    with open(path, "w") as file:
-        file.write(table)
+    write_atomically(path, table)
     print(f"wrote {path}", file=sys.stderr)
 
+
+
+def write_atomically(path, text):
+    """Writes `text` to `path` whole or not at all, as every output of the
+    course is written: into a temporary file beside it, renamed over it."""
+    folder = os.path.dirname(path) or "."
+    handle, temporary = tempfile.mkstemp(dir=folder, prefix=".unfinished-", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "w") as file:
+            file.write(text)
+        # mkstemp's file is private (0600); a table is for anyone to read.
+        os.chmod(temporary, 0o644)
+        os.replace(temporary, path)
+    except BaseException:
+        os.unlink(temporary)
+        raise
 
 
 if __name__ == "__main__":

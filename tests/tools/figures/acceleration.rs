@@ -139,62 +139,63 @@ type Column = fn(&Row) -> f64;
 
 fn plot(rows: &[Row], path: &Path) -> Result<(), String> {
     let fail = |e: &dyn std::fmt::Display| format!("cannot draw {}: {e}", path.display());
-    let root = SVGBackend::new(path, (640, 420)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| fail(&e))?;
-    let (low, high) = rows.iter().fold((f64::INFINITY, 0.0_f64), |(l, h), r| {
-        (
-            l.min(r.hierarchy_ns.min(r.linear_ns)),
-            h.max(r.hierarchy_ns.max(r.linear_ns)),
-        )
-    });
-    let most = rows.last().map_or(10.0, |r| r.count as f64);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "nearest hit, one thread: time per ray against spheres",
-            ("sans-serif", 18),
-        )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(64)
-        .build_cartesian_2d(
-            (1.5..most * 1.5).log_scale(),
-            (low / 1.5..high * 1.5).log_scale(),
-        )
-        .map_err(|e| fail(&e))?;
-    chart
-        .configure_mesh()
-        .label_style(("sans-serif", 13))
-        .axis_desc_style(("sans-serif", 14))
-        .x_desc("spheres")
-        .y_desc("ns per ray")
-        .draw()
-        .map_err(|e| fail(&e))?;
-    let series: [(&str, RGBColor, Column); 2] = [
-        ("hierarchy", RGBColor(31, 119, 180), |r| r.hierarchy_ns),
-        ("linear loops", RGBColor(214, 39, 40), |r| r.linear_ns),
-    ];
-    for (name, colour, value) in series {
-        let points: Vec<(f64, f64)> = rows.iter().map(|r| (r.count as f64, value(r))).collect();
-        chart
-            .draw_series(LineSeries::new(points.clone(), colour.stroke_width(2)))
-            .map_err(|e| fail(&e))?
-            .label(name)
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(3))
-            });
-        chart
-            .draw_series(points.iter().map(|&p| Circle::new(p, 4, colour.filled())))
+    tools::svg::draw_svg(path, (640, 420), |root| {
+        root.fill(&WHITE).map_err(|e| fail(&e))?;
+        let (low, high) = rows.iter().fold((f64::INFINITY, 0.0_f64), |(l, h), r| {
+            (
+                l.min(r.hierarchy_ns.min(r.linear_ns)),
+                h.max(r.hierarchy_ns.max(r.linear_ns)),
+            )
+        });
+        let most = rows.last().map_or(10.0, |r| r.count as f64);
+        let mut chart = ChartBuilder::on(root)
+            .caption(
+                "nearest hit, one thread: time per ray against spheres",
+                ("sans-serif", 18),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(64)
+            .build_cartesian_2d(
+                (1.5..most * 1.5).log_scale(),
+                (low / 1.5..high * 1.5).log_scale(),
+            )
             .map_err(|e| fail(&e))?;
-    }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 14))
-        .draw()
-        .map_err(|e| fail(&e))?;
-    root.present().map_err(|e| fail(&e))
+        chart
+            .configure_mesh()
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 14))
+            .x_desc("spheres")
+            .y_desc("ns per ray")
+            .draw()
+            .map_err(|e| fail(&e))?;
+        let series: [(&str, RGBColor, Column); 2] = [
+            ("hierarchy", RGBColor(31, 119, 180), |r| r.hierarchy_ns),
+            ("linear loops", RGBColor(214, 39, 40), |r| r.linear_ns),
+        ];
+        for (name, colour, value) in series {
+            let points: Vec<(f64, f64)> = rows.iter().map(|r| (r.count as f64, value(r))).collect();
+            chart
+                .draw_series(LineSeries::new(points.clone(), colour.stroke_width(2)))
+                .map_err(|e| fail(&e))?
+                .label(name)
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(3))
+                });
+            chart
+                .draw_series(points.iter().map(|&p| Circle::new(p, 4, colour.filled())))
+                .map_err(|e| fail(&e))?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 14))
+            .draw()
+            .map_err(|e| fail(&e))?;
+        Ok(())
+    })
 }
 
 #[derive(Debug, Parser)]

@@ -26,58 +26,59 @@ const PIXELS: u32 = 4;
 
 fn draw(kind: SamplerKind, path: &Path) -> Result<(), String> {
     let fail = |e: &dyn std::fmt::Display| format!("cannot draw {}: {e}", path.display());
-    let root = SVGBackend::new(path, (180 * PIXELS, 200)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| fail(&e))?;
-    let root = root
-        .titled(
-            &format!("{} sampler, {SPP} spp, {PIXELS} pixels", kind.name()),
-            ("sans-serif", 16),
-        )
-        .map_err(|e| fail(&e))?;
-    let panels = root.split_evenly((1, PIXELS as usize));
-    let mut sampler = PixelSampler::new(kind, SPP, 1);
-    for (x, panel) in panels.iter().enumerate() {
-        let mut chart = ChartBuilder::on(panel)
-            .margin(8)
-            .build_cartesian_2d(0f32..1f32, 0f32..1f32)
-            .map_err(|e| fail(&e))?;
-        let k = (SPP as f32).sqrt();
-        // The strata, faintly.
-        let grid = (1..k as u32).flat_map(|i| {
-            let t = i as f32 / k;
-            [vec![(t, 0.0), (t, 1.0)], vec![(0.0, t), (1.0, t)]]
-        });
-        chart
-            .draw_series(grid.map(|line| PathElement::new(line, BLACK.mix(0.15))))
-            .map_err(|e| fail(&e))?;
-        chart
-            .draw_series(std::iter::once(Rectangle::new(
-                [(0.0, 0.0), (1.0, 1.0)],
-                BLACK.stroke_width(1),
-            )))
-            .map_err(|e| fail(&e))?;
-        sampler.start_pixel(x as u32, 0);
-        // Each sample's film position and its first light sample.
-        let points: Vec<(Vec2, Vec2)> = (0..SPP)
-            .map(|i| (sampler.start_sample(i), sampler.next_2d(Dimension::Light)))
-            .collect();
-        // Film positions in blue, the same samples' light positions in red.
-        chart
-            .draw_series(
-                points
-                    .iter()
-                    .map(|p| Circle::new((p.0.x, p.0.y), 3, BLUE.filled())),
+    tools::svg::draw_svg(path, (180 * PIXELS, 200), |root| {
+        root.fill(&WHITE).map_err(|e| fail(&e))?;
+        let root = root
+            .titled(
+                &format!("{} sampler, {SPP} spp, {PIXELS} pixels", kind.name()),
+                ("sans-serif", 16),
             )
             .map_err(|e| fail(&e))?;
-        chart
-            .draw_series(
-                points
-                    .iter()
-                    .map(|p| TriangleMarker::new((p.1.x, p.1.y), 4, RED.filled())),
-            )
-            .map_err(|e| fail(&e))?;
-    }
-    root.present().map_err(|e| fail(&e))
+        let panels = root.split_evenly((1, PIXELS as usize));
+        let mut sampler = PixelSampler::new(kind, SPP, 1);
+        for (x, panel) in panels.iter().enumerate() {
+            let mut chart = ChartBuilder::on(panel)
+                .margin(8)
+                .build_cartesian_2d(0f32..1f32, 0f32..1f32)
+                .map_err(|e| fail(&e))?;
+            let k = (SPP as f32).sqrt();
+            // The strata, faintly.
+            let grid = (1..k as u32).flat_map(|i| {
+                let t = i as f32 / k;
+                [vec![(t, 0.0), (t, 1.0)], vec![(0.0, t), (1.0, t)]]
+            });
+            chart
+                .draw_series(grid.map(|line| PathElement::new(line, BLACK.mix(0.15))))
+                .map_err(|e| fail(&e))?;
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(0.0, 0.0), (1.0, 1.0)],
+                    BLACK.stroke_width(1),
+                )))
+                .map_err(|e| fail(&e))?;
+            sampler.start_pixel(x as u32, 0);
+            // Each sample's film position and its first light sample.
+            let points: Vec<(Vec2, Vec2)> = (0..SPP)
+                .map(|i| (sampler.start_sample(i), sampler.next_2d(Dimension::Light)))
+                .collect();
+            // Film positions in blue, the same samples' light positions in red.
+            chart
+                .draw_series(
+                    points
+                        .iter()
+                        .map(|p| Circle::new((p.0.x, p.0.y), 3, BLUE.filled())),
+                )
+                .map_err(|e| fail(&e))?;
+            chart
+                .draw_series(
+                    points
+                        .iter()
+                        .map(|p| TriangleMarker::new((p.1.x, p.1.y), 4, RED.filled())),
+                )
+                .map_err(|e| fail(&e))?;
+        }
+        Ok(())
+    })
 }
 
 /// Draw where each sampler puts one pixel's film and light samples, as SVG.

@@ -53,88 +53,89 @@ pub fn plot(rows: &[Measurement], title: &str, path: &Path) -> Result<(), String
     // Two legend entries per row, plus one row saying what the labels mean.
     let legend_rows = names.len().div_ceil(2) as u32 + 1;
     let height = CHART_HEIGHT + legend_rows * LEGEND_ROW + 12;
-    let root = SVGBackend::new(path, (WIDTH, height)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| fail(&e))?;
-    let (chart_area, legend_area) = root.split_vertically(CHART_HEIGHT);
-    let mut chart = ChartBuilder::on(&chart_area)
-        .caption(title, ("sans-serif", 18))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(64)
-        .build_cartesian_2d(
-            // Room on the right and above for the points' labels.
-            (t0 / 1.5..t1 * 2.0).log_scale(),
-            (e0 / 1.5..e1 * 1.8).log_scale(),
-        )
-        .map_err(|e| fail(&e))?;
-    chart
-        .configure_mesh()
-        .label_style(("sans-serif", 13))
-        .axis_desc_style(("sans-serif", 14))
-        .x_label_formatter(&axis_label)
-        .y_label_formatter(&axis_label)
-        .x_desc("wall time (s)")
-        .y_desc("RMSE")
-        .draw()
-        .map_err(|e| fail(&e))?;
-    for (i, name) in names.iter().enumerate() {
-        let colour = COLOURS[i % COLOURS.len()];
-        let points: Vec<(f64, f64, u32)> = rows
-            .iter()
-            .filter(|r| r.strategy == *name)
-            .map(|r| (positive(r.seconds), positive(r.rmse), r.spp))
-            .collect();
-        chart
-            .draw_series(LineSeries::new(
-                points.iter().map(|&(t, e, _)| (t, e)),
-                colour.stroke_width(2),
-            ))
+    tools::svg::draw_svg(path, (WIDTH, height), |root| {
+        root.fill(&WHITE).map_err(|e| fail(&e))?;
+        let (chart_area, legend_area) = root.split_vertically(CHART_HEIGHT);
+        let mut chart = ChartBuilder::on(&chart_area)
+            .caption(title, ("sans-serif", 18))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(64)
+            .build_cartesian_2d(
+                // Room on the right and above for the points' labels.
+                (t0 / 1.5..t1 * 2.0).log_scale(),
+                (e0 / 1.5..e1 * 1.8).log_scale(),
+            )
             .map_err(|e| fail(&e))?;
         chart
-            .draw_series(points.iter().map(|&(t, e, spp)| {
-                EmptyElement::at((t, e))
-                    + Circle::new((0, 0), 4, colour.filled())
-                    + Text::new(
-                        spp.to_string(),
-                        (6, -16),
-                        ("sans-serif", 12).into_font().color(&colour),
-                    )
-            }))
+            .configure_mesh()
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 14))
+            .x_label_formatter(&axis_label)
+            .y_label_formatter(&axis_label)
+            .x_desc("wall time (s)")
+            .y_desc("RMSE")
+            .draw()
             .map_err(|e| fail(&e))?;
-    }
-    // The legend, drawn by hand in the area below the chart: a line and
-    // the name of each strategy, two to a row.
-    let column_width = (WIDTH as i32 - 24) / 2;
-    for (i, name) in names.iter().enumerate() {
-        let colour = COLOURS[i % COLOURS.len()];
-        let x = 12 + (i as i32 % 2) * column_width;
-        let y = 10 + (i as i32 / 2) * LEGEND_ROW as i32;
-        legend_area
-            .draw(&PathElement::new(
-                vec![(x, y + 8), (x + 28, y + 8)],
-                colour.stroke_width(3),
-            ))
-            .map_err(|e| fail(&e))?;
-        legend_area
-            .draw(&Circle::new((x + 14, y + 8), 4, colour.filled()))
-            .map_err(|e| fail(&e))?;
+        for (i, name) in names.iter().enumerate() {
+            let colour = COLOURS[i % COLOURS.len()];
+            let points: Vec<(f64, f64, u32)> = rows
+                .iter()
+                .filter(|r| r.strategy == *name)
+                .map(|r| (positive(r.seconds), positive(r.rmse), r.spp))
+                .collect();
+            chart
+                .draw_series(LineSeries::new(
+                    points.iter().map(|&(t, e, _)| (t, e)),
+                    colour.stroke_width(2),
+                ))
+                .map_err(|e| fail(&e))?;
+            chart
+                .draw_series(points.iter().map(|&(t, e, spp)| {
+                    EmptyElement::at((t, e))
+                        + Circle::new((0, 0), 4, colour.filled())
+                        + Text::new(
+                            spp.to_string(),
+                            (6, -16),
+                            ("sans-serif", 12).into_font().color(&colour),
+                        )
+                }))
+                .map_err(|e| fail(&e))?;
+        }
+        // The legend, drawn by hand in the area below the chart: a line and
+        // the name of each strategy, two to a row.
+        let column_width = (WIDTH as i32 - 24) / 2;
+        for (i, name) in names.iter().enumerate() {
+            let colour = COLOURS[i % COLOURS.len()];
+            let x = 12 + (i as i32 % 2) * column_width;
+            let y = 10 + (i as i32 / 2) * LEGEND_ROW as i32;
+            legend_area
+                .draw(&PathElement::new(
+                    vec![(x, y + 8), (x + 28, y + 8)],
+                    colour.stroke_width(3),
+                ))
+                .map_err(|e| fail(&e))?;
+            legend_area
+                .draw(&Circle::new((x + 14, y + 8), 4, colour.filled()))
+                .map_err(|e| fail(&e))?;
+            legend_area
+                .draw(&Text::new(
+                    name.to_string(),
+                    (x + 36, y),
+                    ("sans-serif", 14).into_font(),
+                ))
+                .map_err(|e| fail(&e))?;
+        }
+        let note_y = 10 + (legend_rows as i32 - 1) * LEGEND_ROW as i32;
         legend_area
             .draw(&Text::new(
-                name.to_string(),
-                (x + 36, y),
-                ("sans-serif", 14).into_font(),
+                "the number at each point: samples per pixel",
+                (12, note_y),
+                ("sans-serif", 13).into_font().color(&RGBColor(80, 80, 80)),
             ))
             .map_err(|e| fail(&e))?;
-    }
-    let note_y = 10 + (legend_rows as i32 - 1) * LEGEND_ROW as i32;
-    legend_area
-        .draw(&Text::new(
-            "the number at each point: samples per pixel",
-            (12, note_y),
-            ("sans-serif", 13).into_font().color(&RGBColor(80, 80, 80)),
-        ))
-        .map_err(|e| fail(&e))?;
-    root.present().map_err(|e| fail(&e))
+        Ok(())
+    })
 }
 
 #[cfg(test)]
