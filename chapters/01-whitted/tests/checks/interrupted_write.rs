@@ -60,6 +60,7 @@ fn interrupt_write(name: &str, signal: &str, ignored: &str) -> (Option<i32>, Vec
     fs::write(dir.join("scene.toml"), CAMERA_ONLY).unwrap();
     // Should the write ever end before it is seen, a larger image takes
     // longer; in practice the first attempt sees it.
+    let mut finished_first = 0;
     for side in [1024, 2048, 4096] {
         let mut child = start(&dir, side, ignored);
         let start = Instant::now();
@@ -88,9 +89,23 @@ fn interrupt_write(name: &str, signal: &str, ignored: &str) -> (Option<i32>, Vec
             .map(|entry| entry.unwrap().file_name().to_string_lossy().into_owned())
             .collect();
         files.sort();
+        // On a busy machine `kill` itself can take longer to start than
+        // the rest of the write: the image is then finished and renamed
+        // whole before the signal comes, and the signal did not test the
+        // write. A larger image gives it longer. (A binary that ignored
+        // the signal would finish every time, and fail below.)
+        if ignored.is_empty() && files.iter().any(|file| file == "out.exr") {
+            fs::remove_file(dir.join("out.exr")).unwrap();
+            finished_first += 1;
+            continue;
+        }
         fs::remove_dir_all(&dir).unwrap();
         return (status.code(), files);
     }
+    assert_eq!(
+        finished_first, 0,
+        "the image was finished before the signal came at every size"
+    );
     panic!("the temporary file was never seen while the image was written");
 }
 
