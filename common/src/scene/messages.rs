@@ -159,6 +159,16 @@ pub fn rewrite(message: &str, source: &str, span: Option<Range<usize>>) -> Strin
             message = format!("{toml_word}{tail}");
         }
     }
+    if message == "floating-point number overflowed" {
+        // `1e400`, beyond even f64: said as `1e39` is (`values.rs`).
+        let number: String = here
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '+' | '-'))
+            .collect();
+        if !number.is_empty() {
+            message = super::values::too_large(&number);
+        }
+    }
     if message == "cannot recurse further; max recursion depth met" {
         message = "arrays, inline tables or dotted keys are nested too deeply: no field \
                    of a scene nests deeper than a triangle's `vertices`, an array of arrays"

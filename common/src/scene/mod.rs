@@ -243,6 +243,10 @@ impl Scene {
             let message = messages::rewrite(e.message().trim_end(), source, e.span());
             SceneError::at(path, source, e.span(), message)
         })?;
+        // A number written non-zero that TOML read as 0 (`1e-400`).
+        if let Some((span, message)) = values::vanishing_number(source) {
+            return Err(SceneError::at(path, source, Some(span), message));
+        }
         build::build(file, path, source, default_sampler)
     }
 

@@ -8,29 +8,96 @@
 //! spelling. (Infinity and NaN, which TOML spells `inf` and `nan`, pass
 //! through to the checks of [`super::build`], which name the field.)
 
+use crate::printable::shortened;
 use serde::Deserialize;
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
 use std::fmt;
 use std::marker::PhantomData;
+use std::ops::Range;
 
 /// The `f32` nearest to a TOML number, or why there is none.
 fn to_f32(value: f64) -> Result<f32, String> {
     let single = value as f32;
     if value.is_finite() && single.is_infinite() {
-        return Err(format!(
-            "{value:e} is too large: scene numbers are 32-bit floats, whose largest \
-             magnitude is {:e}",
-            f32::MAX
-        ));
+        return Err(too_large(&format!("{value:e}")));
     }
     if value != 0.0 && single == 0.0 {
-        return Err(format!(
-            "{value:e} is too small: it would round to 0 as a 32-bit float, whose smallest \
-             positive value is {:e}",
-            f32::from_bits(1)
-        ));
+        return Err(too_small(&format!("{value:e}")));
     }
     Ok(single)
+}
+
+/// Why the number spelt `number` cannot be a scene's: beyond `f32`.
+pub(super) fn too_large(number: &str) -> String {
+    format!(
+        "{} is too large: scene numbers are 32-bit floats, whose largest magnitude is {:e}",
+        shortened(number),
+        f32::MAX
+    )
+}
+
+/// Why the non-zero number spelt `number` cannot be a scene's: it rounds
+/// to 0 in `f32`.
+fn too_small(number: &str) -> String {
+    format!(
+        "{} is too small: it would round to 0 as a 32-bit float, whose smallest positive \
+         value is {:e}",
+        shortened(number),
+        f32::from_bits(1)
+    )
+}
+
+/// The first number of the scene text written non-zero that reads as 0
+/// even in 64 bits (`1e-400`, or `0.` followed by 400 zeros and a 1),
+/// with its span and why it is refused. TOML reads such a number as 0
+/// without a word, before any visitor here sees it, so only its spelling
+/// tells; it is refused in the words [`to_f32`] uses for `1e-50`. (A number
+/// too large for 64 bits, `1e400`, the toml crate refuses itself, and
+/// `messages::rewrite` words its refusal the same way.) `None` if there is
+/// none, or if the text does not parse, whose own error is then reported.
+pub fn vanishing_number(source: &str) -> Option<(Range<usize>, String)> {
+    // Only a three-digit negative exponent, or hundreds of digits in a
+    // row, can come below f64's smallest value, 4.9e-324: most scenes are
+    // not parsed a second time.
+    let bytes = source.as_bytes();
+    let long_exponent = bytes.windows(2).enumerate().any(|(at, pair)| {
+        let exponent = bytes[at + 2..]
+            .iter()
+            .take_while(|b| b.is_ascii_digit() || **b == b'_');
+        matches!(pair, [b'e' | b'E', b'-']) && exponent.filter(|b| b.is_ascii_digit()).count() >= 3
+    });
+    let long_digits = bytes
+        .split(|b| !b.is_ascii_digit() && *b != b'_')
+        .any(|run| run.len() >= 300);
+    if !long_exponent && !long_digits {
+        return None;
+    }
+    let document = toml::de::DeTable::parse(source).ok()?;
+    let mut values: Vec<&toml::Spanned<toml::de::DeValue>> = document.get_ref().values().collect();
+    // Depth first, in the order of the file.
+    values.reverse();
+    while let Some(value) = values.pop() {
+        match value.get_ref() {
+            toml::de::DeValue::Float(number) => {
+                let text = number.as_str();
+                let mantissa = text.split(['e', 'E']).next().unwrap_or("");
+                let written_non_zero = mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b));
+                if written_non_zero && text.parse::<f64>() == Ok(0.0) {
+                    let span = value.span();
+                    let spelt = source.get(span.clone()).unwrap_or(text);
+                    return Some((span, too_small(spelt.trim())));
+                }
+            }
+            toml::de::DeValue::Array(items) => values.extend(items.iter().rev()),
+            toml::de::DeValue::Table(table) => {
+                let mut inner: Vec<_> = table.values().collect();
+                inner.reverse();
+                values.extend(inner);
+            }
+            _ => {}
+        }
+    }
+    None
 }
 
 /// One real number, read without a silent rounding to infinity or zero.
@@ -248,5 +315,30 @@ mod tests {
         assert!(large.contains("1e39 is too large"), "{large}");
         let small = to_f32(-1e-50).unwrap_err();
         assert!(small.contains("-1e-50 is too small"), "{small}");
+    }
+
+    #[test]
+    fn a_number_that_reads_as_zero_even_in_64_bits_is_found_by_its_spelling() {
+        let find = vanishing_number;
+        let source = "a = 1.0\n[t]\nb = [0.5, 2.5e-400]\n";
+        let (span, message) = find(source).expect("2.5e-400 reads as 0");
+        assert_eq!(&source[span], "2.5e-400");
+        assert!(message.starts_with("2.5e-400 is too small"), "{message}");
+        // In an inline table, in an array of tables, and with 400 zeros.
+        let inline = "[[s]]\nc = { d = -1E-9_99 }\n";
+        assert_eq!(&inline[find(inline).unwrap().0], "-1E-9_99");
+        let zeros = format!("x = 0.{}1\n", "0".repeat(400));
+        assert!(find(&zeros).is_some());
+        // Zeros written as zeros, and small numbers f64 holds, are not.
+        for fine in [
+            "a = 0.0e-500\n",
+            "a = -0e-400\n",
+            "a = 1e-300\n",
+            "a = 1e-50\n",
+        ] {
+            assert_eq!(find(fine), None, "{fine}");
+        }
+        // A scene that does not parse is left to the parse's own error.
+        assert_eq!(find("a = 1e-400\nb = \n"), None);
     }
 }

@@ -102,6 +102,23 @@ fn overflow_rows() -> Vec<Row> {
             "[[point_lights]]\nposition = [0, 5, 0]\nintensity = [1, 1e-50, 1]\n",
             &["SCENE:5:", "1e-50 is too small"],
         ),
+        // Beyond even f64: toml refuses 1e400 in its own words, and reads
+        // 1e-400 as 0 without a word ("`radius` must be positive, got 0").
+        row(
+            "radius_beyond_f64",
+            "[[spheres]]\ncenter = [0, 0, 0]\nradius = 1e400\nmaterial = \"m\"\n",
+            &["SCENE:5:10: ", "1e400 is too large", "32-bit floats"],
+        ),
+        row(
+            "radius_below_f64",
+            "[[spheres]]\ncenter = [0, 0, 0]\nradius = 1e-400\nmaterial = \"m\"\n",
+            &["SCENE:5:10: ", "1e-400 is too small"],
+        ),
+        row(
+            "colour_below_f64_reads_as_zero_silently",
+            "[[point_lights]]\nposition = [0, 5, 0]\nintensity = [1, 2.5e-4_00, 1]\n",
+            &["SCENE:5:17: ", "2.5e-4_00 is too small"],
+        ),
         row(
             "point_light_power_overflows",
             "[[point_lights]]\nposition = [0, 5, 0]\nintensity = 3e38\n",
