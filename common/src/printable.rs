@@ -18,13 +18,25 @@ use std::fmt::Write;
 use std::path::Path;
 
 /// True for a character that is shown escaped: a control character (C0,
-/// DEL and C1, which includes the one-byte CSI U+009B) or an invisible
-/// bidirectional control.
+/// DEL and C1, which includes the one-byte CSI U+009B), an invisible
+/// bidirectional control, or another character that takes no room on the
+/// screen (a zero-width space, a soft hyphen, a word joiner, a byte-order
+/// mark, a tag character). A name holding one, pasted from a web page,
+/// would otherwise be shown exactly as the name it fails to match:
+/// "unknown material `floor`; defined: `floor`".
 fn needs_escape(c: char) -> bool {
     c.is_control()
         || matches!(
             c,
-            '\u{061c}' | '\u{200e}' | '\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}'
+            '\u{00ad}'
+                | '\u{061c}'
+                | '\u{180e}'
+                | '\u{200b}'..='\u{200f}'
+                | '\u{202a}'..='\u{202e}'
+                | '\u{2060}'..='\u{206f}'
+                | '\u{feff}'
+                | '\u{fff9}'..='\u{fffb}'
+                | '\u{e0000}'..='\u{e007f}'
         )
 }
 
@@ -120,5 +132,13 @@ mod tests {
         // C1's CSI, DEL and a right-to-left override.
         assert_eq!(printable("\u{9b}\u{7f}\u{202e}"), "\\u{9b}\\u{7f}\\u{202e}");
         assert_eq!(printable_path(Path::new("s\u{1b}.toml")), "s\\u{1b}.toml");
+        // Characters that take no room: a zero-width space, a soft hyphen,
+        // a word joiner, a byte-order mark, a tag.
+        assert_eq!(
+            printable("floor\u{200b}\u{ad}\u{2060}\u{feff}\u{e0041}"),
+            "floor\\u{200b}\\u{ad}\\u{2060}\\u{feff}\\u{e0041}"
+        );
+        // Letters of every script stay as they are.
+        assert!(matches!(printable("木材 ñ ß"), Cow::Borrowed(_)));
     }
 }

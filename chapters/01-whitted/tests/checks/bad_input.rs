@@ -245,6 +245,18 @@ const ROWS: &[Row] = &[
         ..DEFAULT
     },
     Row {
+        name: "invisible_character_in_a_material_name",
+        // A zero-width space pasted with the name: shown raw, the message
+        // would read "unknown material `floor`; defined: `floor`".
+        scene: Some(concat!(
+            "[materials.floor]\nalbedo = 0.5\n\
+             [[spheres]]\ncenter = [0, 1, 0]\nradius = 1\nmaterial = \"floor\\u200b\"\n",
+            camera!()
+        )),
+        stderr: &["unknown material `floor\\u{200b}`; defined: `floor`"],
+        ..DEFAULT
+    },
+    Row {
         name: "control_characters_in_a_texture_path",
         scene: Some(concat!(
             "[textures.t]\nimage = { path = \"\\u001b[2J.png\" }\n",
