@@ -31,14 +31,21 @@ fn written_temporary(dir: &Path) -> Option<PathBuf> {
 }
 
 /// The binary, started by `sh` with the signals in `ignored` (names `trap`
-/// knows, such as `HUP`) set to be ignored, as `nohup` starts a program.
+/// knows, such as `HUP`) set to be ignored, as `nohup` starts a program,
+/// and with SIGINT and SIGTERM at their defaults. A test run started as a
+/// background job (`cargo test &`, or a script's `( ... ) &`) has SIGINT
+/// ignored, which every child inherits and the binary rightly keeps
+/// (`common::image_io::temporary`); then no Ctrl-C could reach it. A shell
+/// cannot undo a signal ignored on entry, so GNU `env --default-signal`
+/// does.
 fn start(dir: &Path, side: u32, ignored: &str) -> Child {
+    let with_defaults = "exec env --default-signal=INT,TERM \"$0\" \"$@\"";
     Command::new("sh")
         .arg("-c")
         .arg(if ignored.is_empty() {
-            "exec \"$0\" \"$@\"".to_string()
+            with_defaults.to_string()
         } else {
-            format!("trap '' {ignored}; exec \"$0\" \"$@\"")
+            format!("trap '' {ignored}; {with_defaults}")
         })
         .arg(env!("CARGO_BIN_EXE_whitted"))
         .arg(dir.join("scene.toml"))
@@ -89,11 +96,11 @@ fn interrupt_write(name: &str, signal: &str, ignored: &str) -> (Option<i32>, Vec
             .map(|entry| entry.unwrap().file_name().to_string_lossy().into_owned())
             .collect();
         files.sort();
-        // On a busy machine `kill` itself can take longer to start than
-        // the rest of the write: the image is then finished and renamed
-        // whole before the signal comes, and the signal did not test the
-        // write. A larger image gives it longer. (A binary that ignored
-        // the signal would finish every time, and fail below.)
+        // Should the write end before the signal comes (`kill` is slow to
+        // start on a busy machine), the image is finished and renamed
+        // whole, and the signal did not test the write. A larger image
+        // gives it longer. (A binary that ignored the signal would finish
+        // every time, and fail below.)
         if ignored.is_empty() && files.iter().any(|file| file == "out.exr") {
             fs::remove_file(dir.join("out.exr")).unwrap();
             finished_first += 1;
