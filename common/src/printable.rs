@@ -107,9 +107,15 @@ fn escape(text: &str, keep_line_feeds: bool) -> Cow<'_, str> {
 /// that is short (`0.5`, `-3`, `250000`), in e-notation where `{}` would
 /// spell out dozens of digits (`1e30`, not `1000000000000000000000000000000`;
 /// `-2.5e-12`).
-pub fn number(value: f32) -> String {
-    let magnitude = value.abs();
-    if value == 0.0 || !value.is_finite() || (1e-4..1e7).contains(&magnitude) {
+/// Either width of float: a scene's numbers are `f32`, some of `compare`'s
+/// flags `f64`.
+pub fn number<T>(value: T) -> String
+where
+    T: Copy + Into<f64> + std::fmt::Display + std::fmt::LowerExp,
+{
+    let wide: f64 = value.into();
+    let magnitude = wide.abs();
+    if wide == 0.0 || !wide.is_finite() || (1e-4..1e7).contains(&magnitude) {
         format!("{value}")
     } else {
         format!("{value:e}")
@@ -119,6 +125,18 @@ pub fn number(value: f32) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn numbers_are_written_short_in_either_width() {
+        assert_eq!(number(0.5f32), "0.5");
+        assert_eq!(number(-3.0f32), "-3");
+        assert_eq!(number(1e30f32), "1e30");
+        assert_eq!(number(-2.5e-12f32), "-2.5e-12");
+        // An f64 flag's value, not its 41 digits.
+        assert_eq!(number(1e40f64), "1e40");
+        assert_eq!(number(0.02f64), "0.02");
+        assert_eq!(number(f64::NAN), "NaN");
+    }
 
     #[test]
     fn control_characters_are_escaped_and_the_rest_kept() {

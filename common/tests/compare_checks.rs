@@ -94,6 +94,11 @@ fn bad_inputs_and_thresholds_are_refused_before_any_figure() {
             &["--threshold", "-1"],
             "--threshold must be a number, 0 or more, not -1",
         ),
+        // Repeated as written, not as 41 digits.
+        (
+            &["--threshold", "-1e40"],
+            "--threshold must be a number, 0 or more, not -1e40",
+        ),
         (
             &["--z-threshold", "0"],
             "--z-threshold must be a positive number, not 0",

@@ -172,13 +172,14 @@ fn run(args: &Args) -> Result<bool, String> {
         && !(threshold.is_finite() && threshold >= 0.0)
     {
         return Err(format!(
-            "--threshold must be a number, 0 or more, not {threshold}"
+            "--threshold must be a number, 0 or more, not {}",
+            common::printable::number(threshold)
         ));
     }
     if !(args.z_threshold.is_finite() && args.z_threshold > 0.0) {
         return Err(format!(
             "--z-threshold must be a positive number, not {}",
-            args.z_threshold
+            common::printable::number(args.z_threshold)
         ));
     }
     // A variance is a linear quantity: a PNG's 8-bit sRGB cannot hold it.
@@ -294,9 +295,10 @@ fn run(args: &Args) -> Result<bool, String> {
     };
     let pass = value <= threshold;
     println!(
-        "{} = {value:.6} {} threshold {threshold}",
+        "{} = {value:.6} {} threshold {}",
         args.metric.label(),
-        if pass { "<=" } else { ">" }
+        if pass { "<=" } else { ">" },
+        common::printable::number(threshold)
     );
     Ok(pass)
 }
