@@ -138,13 +138,28 @@ fn reference(
             variance,
         });
     }
+    // The cache only saves time: a folder it cannot use is said before the
+    // reference is rendered (which may take minutes), and the report goes
+    // on without it.
+    let file = path
+        .file_name()
+        .map(|name| name.to_string_lossy().into_owned());
+    let cached = file.map_or(Err("no file name".to_string()), |file| {
+        common::cli::outputs::prepare_tool_folder(&cache, &file)
+    });
+    if let Err(message) = &cached {
+        eprintln!("warning: the reference will not be cached: {message}");
+    }
     eprintln!(
         "reference: rendering {} at {} spp ...",
         chapter.scene, settings.spp
     );
     let film = (chapter.reference)(scene, settings).film;
-    std::fs::create_dir_all(&cache).map_err(|e| e.to_string())?;
-    write_linear_image(&path, film.width, film.height, &film.pixels)?;
+    if cached.is_ok()
+        && let Err(message) = write_linear_image(&path, film.width, film.height, &film.pixels)
+    {
+        eprintln!("warning: the reference was not cached: {message}");
+    }
     Ok(film)
 }
 
