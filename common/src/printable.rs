@@ -107,6 +107,7 @@ fn escape(text: &str, keep_line_feeds: bool) -> Cow<'_, str> {
 /// that is short (`0.5`, `-3`, `250000`), in e-notation where `{}` would
 /// spell out dozens of digits (`1e30`, not `1000000000000000000000000000000`;
 /// `-2.5e-12`).
+///
 /// Either width of float: a scene's numbers are `f32`, some of `compare`'s
 /// flags `f64`.
 pub fn number<T>(value: T) -> String
@@ -115,7 +116,10 @@ where
 {
     let wide: f64 = value.into();
     let magnitude = wide.abs();
-    if wide == 0.0 || !wide.is_finite() || (1e-4..1e7).contains(&magnitude) {
+    // The bounds as f32 has them, so that an f32's `1e-4` (just below the
+    // f64 one) is still written plainly.
+    let plain = f64::from(1e-4f32)..1e7;
+    if wide == 0.0 || !wide.is_finite() || plain.contains(&magnitude) {
         format!("{value}")
     } else {
         format!("{value:e}")
