@@ -169,6 +169,12 @@ pub fn rewrite(message: &str, source: &str, span: Option<Range<usize>>) -> Strin
             message = super::values::too_large(&number);
         }
     }
+    if message.starts_with("carriage return must be followed by newline") {
+        // Lines ended by `\r` alone: classic Mac OS, or a converter's slip.
+        message = "a carriage return (\\r) ends this line on its own: TOML lines end in \
+                   \\n or \\r\\n (convert the file's line endings)"
+            .to_string();
+    }
     if message == "cannot recurse further; max recursion depth met" {
         message = "arrays, inline tables or dotted keys are nested too deeply: no field \
                    of a scene nests deeper than a triangle's `vertices`, an array of arrays"
@@ -271,6 +277,12 @@ mod tests {
             duplicate.contains("`[materials.m]`") && duplicate.contains("line 1"),
             "{duplicate}"
         );
+        let lone_return = rewrite(
+            "carriage return must be followed by newline, expected newline",
+            "[camera]\reye = [0, 0, 0]\r",
+            Some(8..9),
+        );
+        assert!(lone_return.contains("\\r) ends this line"), "{lone_return}");
         let unsigned = rewrite("invalid value: integer `-1`, expected u64", "", None);
         assert!(
             unsigned.ends_with("from 0 to 18446744073709551615"),
