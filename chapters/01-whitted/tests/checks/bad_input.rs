@@ -316,6 +316,30 @@ const ROWS: &[Row] = &[
         ],
         ..DEFAULT
     },
+    // Habits from other languages, in TOML's rules rather than the toml
+    // crate's words ("string values must be quoted", "invalid mantissa",
+    // "invalid boolean, expected `true`").
+    Row {
+        name: "value_missing_after_the_equals_sign",
+        scene: Some(concat!("[materials.m]\nalbedo = \n", camera!())),
+        stderr: &["SCENE:2:10: ", "the value is missing: write one after `=`"],
+        ..DEFAULT
+    },
+    Row {
+        name: "number_written_with_a_leading_point",
+        scene: Some(concat!("[materials.m]\nalbedo = .5\n", camera!())),
+        stderr: &["SCENE:2:10: ", "write 0.5, not .5"],
+        ..DEFAULT
+    },
+    Row {
+        name: "boolean_written_with_a_capital",
+        scene: Some(concat!("[materials.m]\nfresnel = True\n", camera!())),
+        stderr: &[
+            "SCENE:2:11: ",
+            "`True` is not a TOML value: booleans are written in lower case",
+        ],
+        ..DEFAULT
+    },
     Row {
         name: "duplicate_key",
         scene: Some(concat!(
