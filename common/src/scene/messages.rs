@@ -169,45 +169,9 @@ pub fn rewrite(message: &str, source: &str, span: Option<Range<usize>>) -> Strin
             message = super::values::too_large(&number);
         }
     }
-    // The toml crate's words for a few mistakes carried over from other
-    // languages, said as TOML's rules.
-    let line_rest = here.lines().next().unwrap_or("").trim();
-    if message.starts_with("string values must be quoted") {
-        message = if line_rest.is_empty() || line_rest.starts_with('#') {
-            "the value is missing: write one after `=`".to_string()
-        } else {
-            format!(
-                "{} is not a TOML value: a number, `true` or `false`, a \"quoted string\", \
-                 an [array] or an {{ inline table }}",
-                quoted(line_rest)
-            )
-        };
-    } else if message.starts_with("invalid boolean") {
-        // `True`, or a word that happens to start like `true` or `false`.
-        let word: String = here
-            .chars()
-            .take_while(|c| c.is_alphanumeric() || *c == '_' || *c == '-')
-            .collect();
-        message = if ["true", "false"].contains(&word.to_lowercase().as_str()) {
-            format!(
-                "{} is not a TOML value: booleans are written in lower case, `true` or `false`",
-                quoted(&word)
-            )
-        } else {
-            format!(
-                "{} is not a TOML value: a number, `true` or `false`, a \"quoted string\", \
-                 an [array] or an {{ inline table }}",
-                quoted(line_rest)
-            )
-        };
-    } else if message.starts_with("invalid mantissa") && here.starts_with('.') {
-        message = "a number needs a digit before its point: write 0.5, not .5".to_string();
-    } else if message.starts_with("invalid fraction") {
-        message = "a number needs a digit after its point: write 5.0 or 5, not 5.".to_string();
-    } else if message.starts_with("unexpected leading zero") {
-        message = "a number may not start with a 0 followed by more digits: write 5 or 0.5, \
-                   not 05 or 00.5"
-            .to_string();
+    // Slips from other languages, in TOML's rules (`habits.rs`).
+    if let Some(rule) = super::habits::habit(&message, source, at) {
+        message = rule;
     }
     // "expected nothing" says nothing.
     if let Some(head) = message.strip_suffix(", expected nothing") {
@@ -321,34 +285,6 @@ mod tests {
             duplicate.contains("`[materials.m]`") && duplicate.contains("line 1"),
             "{duplicate}"
         );
-        let missing = rewrite(
-            "string values must be quoted, expected literal string",
-            "a = \n",
-            Some(4..4),
-        );
-        assert_eq!(missing, "the value is missing: write one after `=`");
-        let bare = rewrite(
-            "string values must be quoted, expected literal string",
-            "a = 0.5 0.6\n",
-            Some(4..11),
-        );
-        assert!(bare.starts_with("`0.5 0.6` is not a TOML value"), "{bare}");
-        let capital = rewrite("invalid boolean, expected `true`", "a = True\n", Some(4..5));
-        assert!(
-            capital.contains("`True` is not a TOML value: booleans"),
-            "{capital}"
-        );
-        let word = rewrite(
-            "invalid boolean, expected `false`",
-            "a = forty\n",
-            Some(4..5),
-        );
-        assert!(
-            word.starts_with("`forty` is not a TOML value: a number"),
-            "{word}"
-        );
-        let leading_point = rewrite("invalid mantissa, expected digits", "a = .5", Some(4..5));
-        assert!(leading_point.contains("not .5"), "{leading_point}");
         let underscore = rewrite(
             "`_` may only go between digits, expected nothing",
             "a = 1__0",

@@ -13,6 +13,7 @@ mod checks;
 pub mod description;
 mod error;
 mod features;
+mod habits;
 mod layout;
 mod locate;
 mod messages;

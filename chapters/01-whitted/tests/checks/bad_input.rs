@@ -341,6 +341,33 @@ const ROWS: &[Row] = &[
         ..DEFAULT
     },
     Row {
+        name: "decimal_comma",
+        scene: Some(concat!("[materials.m]\nalbedo = 0,5\n", camera!())),
+        stderr: &[
+            "SCENE:2:11: ",
+            "a decimal point is written `.`: write 0.5, not 0,5",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "null_for_a_default",
+        scene: Some(concat!("[materials.m]\nalbedo = null\n", camera!())),
+        stderr: &["SCENE:2:10: ", "TOML has no null; leave the key out"],
+        ..DEFAULT
+    },
+    Row {
+        name: "array_without_commas",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = [0.5 0.5 0.5]\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:2:11: ",
+            "the elements of an array are separated by commas",
+        ],
+        ..DEFAULT
+    },
+    Row {
         name: "duplicate_key",
         scene: Some(concat!(
             "[materials.m]\nalbedo = 0.5\nalbedo = 0.2\n",
