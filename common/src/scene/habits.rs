@@ -78,7 +78,18 @@ pub(super) fn habit(message: &str, source: &str, at: usize) -> Option<String> {
         let decimal_comma = previous.is_some_and(|c| c.is_ascii_digit())
             && here.starts_with(',')
             && here[1..].starts_with(|c: char| c.is_ascii_digit());
-        if decimal_comma {
+        let line_head = &before[before.rfind('\n').map_or(0, |i| i + 1)..];
+        let value_head = line_head
+            .split_once('=')
+            .map_or("", |(_, value)| value.trim_start());
+        if line_head.trim_start().starts_with('[') {
+            "more follows the table's header on this line: a header is written [name] or \
+             [[name]], alone on its line"
+                .to_string()
+        } else if value_head.starts_with('(') {
+            "TOML writes an array in square brackets: [0.5, 0.5, 0.5], not (0.5, 0.5, 0.5)"
+                .to_string()
+        } else if decimal_comma {
             "a decimal point is written `.`: write 0.5, not 0,5".to_string()
         } else {
             "more follows the value on this line: a line holds one `key = value` (a comment \
@@ -150,6 +161,8 @@ mod tests {
         let trailing = "unexpected key or value, expected newline, `#`";
         assert!(told(trailing, "a = 0,5\n", ",").contains("not 0,5"));
         assert!(told(trailing, "a = 1 2\n", "2").starts_with("more follows the value"));
+        assert!(told(trailing, "x = 1\n[m.a]]\n", "]]").starts_with("more follows the table's"));
+        assert!(told(trailing, "a = (1, 2)\n", ",").contains("not (0.5, 0.5, 0.5)"));
         // Any other message is left to the caller.
         assert_eq!(habit("duplicate key", "a = 1\na = 2\n", 6), None);
     }
