@@ -106,6 +106,9 @@ pub(super) fn habit(message: &str, source: &str, at: usize) -> Option<String> {
 /// after it.
 fn token_at(source: &str, at: usize) -> &str {
     let at = at.min(source.len());
+    if !source.is_char_boundary(at) {
+        return "";
+    }
     let starts = |c: char| c.is_whitespace() || matches!(c, '=' | '[' | ',' | '{');
     let ends = |c: char| c.is_whitespace() || matches!(c, ',' | ']' | '}' | '#');
     let start = source[..at].rfind(starts).map_or(0, |i| i + 1);
@@ -163,6 +166,10 @@ mod tests {
         assert!(told(trailing, "a = 1 2\n", "2").starts_with("more follows the value"));
         assert!(told(trailing, "x = 1\n[m.a]]\n", "]]").starts_with("more follows the table's"));
         assert!(told(trailing, "a = (1, 2)\n", ",").contains("not (0.5, 0.5, 0.5)"));
+        // A place inside a character, or past the end, is no panic.
+        assert_eq!(token_at("a = é", 5), "");
+        assert_eq!(token_at("a = 1", 99), "1");
+        assert!(habit("invalid float", "a = é", 5).is_some());
         // Any other message is left to the caller.
         assert_eq!(habit("duplicate key", "a = 1\na = 2\n", 6), None);
     }
