@@ -47,6 +47,9 @@ const EXTREMES: &[&str] = &[
     "-3.4e38",
     "1e-45",
     "1e-50",
+    // Beyond f64 itself: toml refuses the first, and reads the second as 0.
+    "1e400",
+    "-1e-400",
     "1e-30",
     "1e12",
     "1.1e12",
