@@ -139,6 +139,9 @@ type Column = fn(&Row) -> f64;
 
 fn plot(rows: &[Row], path: &Path) -> Result<(), String> {
     let fail = |e: &dyn std::fmt::Display| format!("cannot draw {}: {e}", path.display());
+    if rows.is_empty() {
+        return Err(fail(&"there is no measurement to plot"));
+    }
     tools::svg::draw_svg(path, (640, 420), |root| {
         root.fill(&WHITE).map_err(|e| fail(&e))?;
         let (low, high) = rows.iter().fold((f64::INFINITY, 0.0_f64), |(l, h), r| {
@@ -213,12 +216,21 @@ struct Args {
     book: bool,
     /// Measure only up to this many spheres (the linear loop at 100 000
     /// takes a while).
-    #[arg(long, default_value_t = 100_000)]
+    #[arg(long, default_value_t = 100_000, value_parser = common::cli::usage::whole_number::<usize>)]
     max_spheres: usize,
 }
 
 fn main() -> std::process::ExitCode {
     let args = common::cli::usage::parsed::<Args>();
+    // With no count measured there is no curve: its axes would span zero to
+    // infinity, and plotters ran out of memory placing their ticks.
+    if args.max_spheres < COUNTS[0] {
+        eprintln!(
+            "error: --max-spheres must be at least {}, the fewest spheres measured, got {}",
+            COUNTS[0], args.max_spheres
+        );
+        return std::process::ExitCode::FAILURE;
+    }
     // This package, `tests/tools`, sits two levels below the workspace root.
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
     let workspace = manifest.ancestors().nth(2).unwrap_or(manifest);
@@ -271,4 +283,20 @@ fn main() -> std::process::ExitCode {
     }
     println!("wrote {}", path.display());
     std::process::ExitCode::SUCCESS
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn no_rows_is_an_error_not_a_plot() {
+        let path = std::env::temp_dir().join(format!("acceleration-{}.svg", std::process::id()));
+        let message = plot(&[], &path).unwrap_err();
+        assert!(
+            message.ends_with("there is no measurement to plot"),
+            "{message}"
+        );
+        assert!(!path.exists());
+    }
 }

@@ -41,6 +41,11 @@ const LEGEND_ROW: u32 = 22;
 /// below the chart so it never covers a point.
 pub fn plot(rows: &[Measurement], title: &str, path: &Path) -> Result<(), String> {
     let fail = |e: &dyn std::fmt::Display| format!("cannot draw {}: {e}", path.display());
+    // Without a point the axes would span the whole range of f64, and
+    // plotters would run out of memory placing their ticks.
+    if rows.is_empty() {
+        return Err(fail(&"there is no measurement to plot"));
+    }
     let positive = |v: f64| v.max(1e-9);
     let (mut t0, mut t1, mut e0, mut e1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
     for r in rows {
@@ -156,6 +161,17 @@ mod tests {
                     .expect("a number")
             })
             .collect()
+    }
+
+    #[test]
+    fn no_rows_is_an_error_not_a_plot() {
+        let path = std::env::temp_dir().join(format!("report-empty-{}.svg", std::process::id()));
+        let message = plot(&[], "Title", &path).unwrap_err();
+        assert!(
+            message.ends_with("there is no measurement to plot"),
+            "{message}"
+        );
+        assert!(!path.exists());
     }
 
     #[test]
