@@ -112,6 +112,32 @@ where
     })
 }
 
+/// [`whole_number`] within `low..=high`, for a flag whose range is its own
+/// (a tool's `--runs`): "must be between 1 and 100, got 0". clap's own
+/// range check says Rust's "invalid digit found in string" of a word.
+pub fn whole_number_between<T>(
+    low: T,
+    high: T,
+) -> impl Fn(&str) -> Result<T, String> + Clone + Send + Sync + 'static
+where
+    T: std::str::FromStr<Err = std::num::ParseIntError>
+        + num_traits::Bounded
+        + std::fmt::Display
+        + PartialOrd
+        + Copy
+        + Send
+        + Sync
+        + 'static,
+{
+    move |text| {
+        let value = whole_number::<T>(text)?;
+        if value < low || value > high {
+            return Err(format!("must be between {low} and {high}, got {value}"));
+        }
+        Ok(value)
+    }
+}
+
 /// True if a number flag's value is the next flag (`--spp --quiet`): the
 /// flag's own value was left out.
 fn is_a_flag(text: &str) -> bool {
@@ -172,6 +198,24 @@ mod tests {
         assert_eq!(
             refused("99999999999"),
             "99999999999 is too large: it can be at most 4294967295"
+        );
+    }
+
+    #[test]
+    fn counts_with_a_range_say_it() {
+        let runs = whole_number_between(1u32, 100);
+        assert_eq!(runs("7"), Ok(7));
+        assert_eq!(
+            runs("0"),
+            Err("must be between 1 and 100, got 0".to_string())
+        );
+        assert_eq!(
+            runs("101"),
+            Err("must be between 1 and 100, got 101".to_string())
+        );
+        assert_eq!(
+            runs("x"),
+            Err("expected a whole number, written in the digits 0 to 9".to_string())
         );
     }
 

@@ -33,7 +33,7 @@ const SCENE: &str = "scenes/whitted.toml";
 )]
 struct Args {
     /// Renders of each kind; the median time is kept.
-    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..=100))]
+    #[arg(long, default_value_t = 5, value_parser = common::cli::usage::whole_number_between(1u32, 100))]
     runs: u32,
     /// Write the table into the book (book/src/generated/), as
     /// book/render-figures.sh does.

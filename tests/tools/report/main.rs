@@ -67,7 +67,7 @@ struct Args {
     #[arg(long, value_parser = common::cli::usage::whole_number::<u32>)]
     height: Option<u32>,
     /// Runs per measurement, 1 to 1000; the median time is kept.
-    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=MAX_RUNS))]
+    #[arg(long, default_value_t = 3, value_parser = common::cli::usage::whole_number_between(1u32, MAX_RUNS))]
     runs: u32,
     /// Samples per pixel of the converged reference.
     #[arg(long, default_value_t = 4096, value_parser = common::cli::usage::whole_number::<u32>)]
@@ -82,7 +82,7 @@ struct Args {
 }
 
 /// The most runs per measurement: each is a whole render.
-const MAX_RUNS: i64 = 1000;
+const MAX_RUNS: u32 = 1000;
 
 impl Args {
     /// The directory the reports go to: `--out`, the book's with `--book`,
@@ -184,13 +184,15 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
     // large to allocate would otherwise end in a panic inside the render,
     // and an spp out of range was skipped, strategy by strategy.
     base.check()
-        .and_then(|()| reference_settings.check())
-        .and_then(|()| {
-            args.spp
-                .iter()
-                .try_for_each(|&spp| RenderSettings { spp, ..base }.check())
-        })
         .map_err(|message| format!("invalid report settings: {message}"))?;
+    reference_settings
+        .check()
+        .map_err(|message| format!("--reference-spp {}: {message}", args.reference_spp))?;
+    for &spp in &args.spp {
+        RenderSettings { spp, ..base }
+            .check()
+            .map_err(|message| format!("--spp {spp}: {message}"))?;
+    }
     let out = args.out();
     common::cli::outputs::prepare_tool_folder(&out, &format!("{}.md", chapter.name))?;
     let reference = reference(chapter, &scene, &reference_settings)?;
@@ -300,17 +302,25 @@ mod tests {
             "{message}"
         );
         let args = Args::try_parse_from(["report", "--reference-spp", "0"]).unwrap();
+        let message = report(whitted, &args).unwrap_err();
         assert!(
-            report(whitted, &args)
-                .unwrap_err()
-                .contains("spp must be between")
+            message.starts_with("--reference-spp 0: spp must be between"),
+            "{message}"
         );
         assert!(Args::try_parse_from(["report", "--runs", "0"]).is_err());
+        // The parser's type is the field's: reading it does not panic.
+        let args = Args::try_parse_from(["report", "--runs", "2"]).unwrap();
+        assert_eq!(args.runs, 2);
+        let word = Args::try_parse_from(["report", "--runs", "x"]).unwrap_err();
+        assert!(
+            word.to_string().contains("expected a whole number"),
+            "{word}"
+        );
         // Every spp measured is checked, not skipped strategy by strategy.
         let args = Args::try_parse_from(["report", "--spp", "4,0"]).unwrap();
         let message = report(whitted, &args).unwrap_err();
         assert!(
-            message.contains("spp must be between 1 and 65536, got 0"),
+            message.contains("--spp 0: spp must be between 1 and 65536, got 0"),
             "{message}"
         );
     }
