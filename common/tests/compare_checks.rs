@@ -140,3 +140,37 @@ fn an_input_of_unknown_format_is_named_as_an_image() {
     );
     fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A NaN or infinite pixel fails the comparison by name, with or without a
+/// threshold, and is red in the difference image: `max` dropped the NaN,
+/// so it was reported as "max abs. diff. 0.000000", status 0, and black.
+#[test]
+fn a_pixel_that_is_not_a_number_fails_by_name() {
+    let dir = folder("nan");
+    let mut pixels = [Vec3A::splat(0.5); 4];
+    pixels[3].y = f32::NAN;
+    write_linear_image(&dir.join("image.exr"), 2, 2, &pixels).unwrap();
+    for args in [
+        &[][..],
+        &["--threshold", "1e30"],
+        &["--difference", "d.exr"],
+    ] {
+        let output = compare(&dir, args);
+        let stdout = String::from_utf8_lossy(&output.stdout);
+        assert_eq!(output.status.code(), Some(1), "{args:?}: {stdout}");
+        assert!(
+            stdout.contains(
+                "not finite       1 pixel of the image, the first at x 1, y 1: (0.5, NaN, 0.5)"
+            ),
+            "{stdout}"
+        );
+        assert!(stdout.contains("max abs. diff.   NaN"), "{stdout}");
+    }
+    let (_, _, difference) = common::image_io::read_linear_image(&dir.join("d.exr")).unwrap();
+    assert_eq!(
+        difference[3],
+        difference.iter().copied().fold(Vec3A::ZERO, Vec3A::max)
+    );
+    assert_ne!(difference[3], Vec3A::ZERO);
+    fs::remove_dir_all(&dir).unwrap();
+}

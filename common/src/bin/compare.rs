@@ -17,7 +17,10 @@
 //! three decades below the scale, so small errors stay visible beside one
 //! bright outlier. With `--threshold`, exits with status 1 when the chosen
 //! metric exceeds it, so scripts and readers can check their work; input
-//! errors exit with status 2.
+//! errors exit with status 2. An image or reference holding a NaN or an
+//! infinite pixel (the commonest bug of a ray tracer) is named, pixel and
+//! all, and fails the comparison with status 1 whatever the threshold; its
+//! pixels sit at the top of the difference image's ramp.
 
 use clap::{Parser, ValueEnum};
 use common::cli::outputs::check_tool_output;
@@ -94,6 +97,11 @@ fn view_error(view: View, image: &[Vec3A], reference: &[Vec3A]) -> Vec<f32> {
         .zip(reference)
         .map(|(x, r)| {
             let difference = (*x - *r).abs();
+            // NaN or infinite: beyond any scale, at the ramp's top (a
+            // channel's NaN would otherwise drop out of `max_element`).
+            if !difference.is_finite() {
+                return f32::INFINITY;
+            }
             match view {
                 View::Absolute | View::Log => difference.max_element(),
                 View::Relative => (difference / (r.abs() + RELATIVE_EPSILON)).max_element(),
@@ -230,6 +238,20 @@ fn run(args: &Args) -> Result<bool, String> {
     println!("relative mse     {:.6}", metrics.relative_mse);
     println!("mean rel. error  {:.6}", metrics.mean_relative_error);
     println!("max abs. diff.   {:.6}", metrics.max_abs_difference);
+    // A render should hold no NaN or infinite pixel: one that does fails
+    // the comparison, whatever its metrics and threshold say.
+    let mut all_finite = true;
+    for (what, pixels) in [("the image", &image), ("the reference", &reference)] {
+        if let Some((count, first)) = non_finite(pixels) {
+            all_finite = false;
+            let (x, y) = (first % width as usize, first / width as usize);
+            println!(
+                "not finite       {count} pixel{} of {what}, the first at x {x}, y {y}: {}",
+                if count == 1 { "" } else { "s" },
+                described(pixels[first])
+            );
+        }
+    }
     let mut z_fail = None;
     if let Some((variance, reference_variance)) = &variances {
         let report = z_test(
@@ -249,7 +271,10 @@ fn run(args: &Args) -> Result<bool, String> {
         let errors = view_error(args.view, &image, &reference);
         let own_scale = match args.view {
             View::Relative => 1.0,
-            View::Absolute | View::Log => errors.iter().fold(0.0f32, |m, &e| m.max(e)),
+            View::Absolute | View::Log => errors
+                .iter()
+                .filter(|e| e.is_finite())
+                .fold(0.0f32, |m, &e| m.max(e)),
         };
         let scale = args.scale.unwrap_or(own_scale).max(1e-6);
         // The colour ramp of `false_colour_difference`, fed each pixel's
@@ -285,7 +310,7 @@ fn run(args: &Args) -> Result<bool, String> {
         println!("  colours        {range} ({fixed})");
     }
     let Some(threshold) = args.threshold else {
-        return Ok(true);
+        return Ok(all_finite);
     };
     let value = match args.metric {
         Metric::Rmse => metrics.rmse,
@@ -300,7 +325,21 @@ fn run(args: &Args) -> Result<bool, String> {
         if pass { "<=" } else { ">" },
         common::printable::number(threshold)
     );
-    Ok(pass)
+    Ok(pass && all_finite)
+}
+
+/// How many of `pixels` have a NaN or infinite channel, and the index of
+/// the first; `None` if every one is finite.
+fn non_finite(pixels: &[Vec3A]) -> Option<(usize, usize)> {
+    let first = pixels.iter().position(|p| !p.is_finite())?;
+    let count = pixels[first..].iter().filter(|p| !p.is_finite()).count();
+    Some((count, first))
+}
+
+/// A pixel with a non-finite channel, as a message shows it: `(NaN, 0.5, 0.5)`.
+fn described(pixel: Vec3A) -> String {
+    let [r, g, b] = pixel.to_array().map(common::printable::number);
+    format!("({r}, {g}, {b})")
 }
 
 fn main() -> ExitCode {

@@ -40,7 +40,13 @@ pub fn image_metrics(image: &[Vec3A], reference: &[Vec3A]) -> ImageMetrics {
             squared += difference * difference;
             relative_squared += difference * difference / (r * r + epsilon);
             relative += difference / (r.abs() + epsilon);
-            max = max.max(difference);
+            // f64::max would drop a NaN; a NaN pixel makes the largest
+            // difference NaN, as it makes the sums.
+            max = if difference.is_nan() || max.is_nan() {
+                f64::NAN
+            } else {
+                max.max(difference)
+            };
         }
     }
     let count = (image.len() * 3).max(1) as f64;
@@ -67,5 +73,19 @@ mod tests {
         let expected = (0.1 / 1.01 + 0.1 / 0.01) / 2.0;
         assert_relative_eq!(metrics.mean_relative_error, expected, epsilon = 1e-5);
         assert_eq!(image_metrics(&reference, &reference).rmse, 0.0);
+    }
+
+    #[test]
+    fn a_pixel_that_is_not_a_number_is_not_hidden() {
+        let reference = vec![Vec3A::splat(0.5); 3];
+        let mut image = reference.clone();
+        image[1].x = f32::NAN;
+        let metrics = image_metrics(&image, &reference);
+        assert!(metrics.rmse.is_nan() && metrics.max_abs_difference.is_nan());
+        image[1].x = f32::INFINITY;
+        assert_eq!(
+            image_metrics(&image, &reference).max_abs_difference,
+            f64::INFINITY
+        );
     }
 }
