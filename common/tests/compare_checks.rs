@@ -77,6 +77,12 @@ fn bad_inputs_and_thresholds_are_refused_before_any_figure() {
     let dir = folder("inputs");
     write_linear_image(&dir.join("small.exr"), 1, 1, &[Vec3A::ONE]).unwrap();
     write_linear_image(&dir.join("variance.png"), 2, 2, &[Vec3A::ZERO; 4]).unwrap();
+    let mut negative = [Vec3A::splat(0.01); 4];
+    negative[2].z = -1.0;
+    write_linear_image(&dir.join("negative.exr"), 2, 2, &negative).unwrap();
+    let mut undefined = [Vec3A::splat(0.01); 4];
+    undefined[1].x = f32::NAN;
+    write_linear_image(&dir.join("undefined.exr"), 2, 2, &undefined).unwrap();
     for (args, expected) in [
         (
             &["--variance", "small.exr"][..],
@@ -85,6 +91,22 @@ fn bad_inputs_and_thresholds_are_refused_before_any_figure() {
         (
             &["--variance", "variance.png"],
             "a variance image must be an .exr file",
+        ),
+        // The z-test would pass or fail such pixels without a word.
+        (
+            &["--variance", "negative.exr"],
+            "--variance negative.exr: a variance is a finite number, 0 or more, but the pixel \
+             at x 0, y 1 holds (0.01, 0.01, -1)",
+        ),
+        (
+            &[
+                "--variance",
+                "image.exr",
+                "--reference-variance",
+                "undefined.exr",
+            ],
+            "--reference-variance undefined.exr: a variance is a finite number, 0 or more, but \
+             the pixel at x 1, y 0 holds (NaN, 0.01, 0.01)",
         ),
         (
             &["--threshold", "nan"],

@@ -161,6 +161,25 @@ fn read(path: &Path, size: Option<(u32, u32)>) -> Result<(u32, u32, Vec<Vec3A>),
     Ok((width, height, pixels))
 }
 
+/// A variance image (`flag`'s), refused if any of its values is negative,
+/// NaN or infinite: no variance is, and the z-test would quietly pass or
+/// fail such a pixel (a chapter's `--variance` writes none).
+fn read_variance(flag: &str, path: &Path, size: Option<(u32, u32)>) -> Result<Vec<Vec3A>, String> {
+    let (width, _, variance) = read(path, size)?;
+    let valid = |v: &Vec3A| v.is_finite() && v.cmpge(Vec3A::ZERO).all();
+    if let Some(first) = variance.iter().position(|v| !valid(v)) {
+        return Err(format!(
+            "{flag} {}: a variance is a finite number, 0 or more, but the pixel at x {}, y {} \
+             holds {}",
+            common::printable::shortened_path(path),
+            first % width as usize,
+            first / width as usize,
+            described(variance[first])
+        ));
+    }
+    Ok(variance)
+}
+
 fn run(args: &Args) -> Result<bool, String> {
     // Checked before reading anything: a missing input must not cost a
     // whole comparison first.
@@ -222,9 +241,9 @@ fn run(args: &Args) -> Result<bool, String> {
     let (_, _, reference) = read(&args.reference, size)?;
     let variances = match &args.variance {
         Some(path) => {
-            let variance = read(path, size)?.2;
+            let variance = read_variance("--variance", path, size)?;
             let reference_variance = match &args.reference_variance {
-                Some(path) => read(path, size)?.2,
+                Some(path) => read_variance("--reference-variance", path, size)?,
                 None => vec![Vec3A::ZERO; image.len()],
             };
             Some((variance, reference_variance))
