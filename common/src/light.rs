@@ -116,6 +116,8 @@ pub enum LightSampling {
     /// Uniform over the light's area (the 2005 project's scheme).
     Area,
     /// Uniform over the solid angle the light covers (Ureña et al. 2013).
+    // Also `solid-angle`, as command-line words are spelt.
+    #[value(alias = "solid-angle")]
     SolidAngle,
     /// At each shading point, solid angle where the light is near enough
     /// for area sampling's weight to vary much across it, area elsewhere,

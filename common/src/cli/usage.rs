@@ -201,6 +201,37 @@ mod tests {
         );
     }
 
+    /// `--sampler fixed-pattern` as well as `fixed_pattern`: flags are
+    /// spelt with hyphens, and a learner spells their values the same way.
+    #[test]
+    fn names_of_two_words_take_a_hyphen_too() {
+        use crate::light::LightSampling;
+        use crate::render::TimeScheme;
+        use crate::sampling::{SamplerKind, ShadowJitter};
+        use clap::ValueEnum;
+        assert_eq!(
+            SamplerKind::from_str("fixed-pattern", false),
+            Ok(SamplerKind::FixedPattern)
+        );
+        assert_eq!(
+            LightSampling::from_str("solid-angle", false),
+            Ok(LightSampling::SolidAngle)
+        );
+        assert_eq!(
+            TimeScheme::from_str("shared-pattern", false),
+            Ok(TimeScheme::SharedPattern)
+        );
+        for (name, jitter) in [
+            ("random-jitter", ShadowJitter::RandomJitter),
+            ("constant-jitter", ShadowJitter::ConstantJitter),
+        ] {
+            assert_eq!(ShadowJitter::from_str(name, false), Ok(jitter));
+        }
+        // The names messages list stay the scene format's own.
+        let listed = SamplerKind::FixedPattern.to_possible_value().unwrap();
+        assert_eq!(listed.get_name(), "fixed_pattern");
+    }
+
     #[test]
     fn counts_with_a_range_say_it() {
         let runs = whole_number_between(1u32, 100);

@@ -149,6 +149,8 @@ pub enum TimeScheme {
     Decorrelated,
     /// The 2005 project's: sample `i` (sub-pixel `i`) takes time slice
     /// `σ(i)`, with the same slices and jitter in every pixel.
+    // Also `shared-pattern`, as command-line words are spelt.
+    #[value(alias = "shared-pattern")]
     SharedPattern,
 }
 // ANCHOR_END: time_scheme

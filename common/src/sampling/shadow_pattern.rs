@@ -26,8 +26,12 @@ const CONSTANT_JITTER_PURPOSE: u64 = 0x400;
 pub enum ShadowJitter {
     /// A fresh jitter in every cell of every shadow test.
     #[default]
+    // Also `random-jitter`, as command-line words are spelt.
+    #[value(alias = "random-jitter")]
     RandomJitter,
     /// The same jitter for every shadow test, fixed by the render seed.
+    // Also `constant-jitter`, as command-line words are spelt.
+    #[value(alias = "constant-jitter")]
     ConstantJitter,
 }
 

@@ -67,6 +67,8 @@ pub enum SamplerKind {
     #[default]
     Stratified,
     /// The same jittered k x k pattern in every pixel; spp = k².
+    // Also `fixed-pattern`, as command-line words are spelt.
+    #[value(alias = "fixed-pattern")]
     FixedPattern,
     /// Owen-scrambled Sobol points, scrambled per pixel; any spp, best 2^m.
     Sobol,
