@@ -74,30 +74,29 @@ pub fn vanishing_number(source: &str) -> Option<(Range<usize>, String)> {
     }
     let document = toml::de::DeTable::parse(source).ok()?;
     let mut values: Vec<&toml::Spanned<toml::de::DeValue>> = document.get_ref().values().collect();
-    // Depth first, in the order of the file.
-    values.reverse();
+    // Every value, tables' and arrays' too; the first in the file is
+    // reported (a table's keys are not kept in the file's order).
+    let mut first: Option<Range<usize>> = None;
     while let Some(value) = values.pop() {
         match value.get_ref() {
             toml::de::DeValue::Float(number) => {
                 let text = number.as_str();
                 let mantissa = text.split(['e', 'E']).next().unwrap_or("");
                 let written_non_zero = mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b));
-                if written_non_zero && text.parse::<f64>() == Ok(0.0) {
-                    let span = value.span();
-                    let spelt = source.get(span.clone()).unwrap_or(text);
-                    return Some((span, too_small(spelt.trim())));
+                let span = value.span();
+                let earlier = first.as_ref().is_none_or(|f| span.start < f.start);
+                if written_non_zero && text.parse::<f64>() == Ok(0.0) && earlier {
+                    first = Some(span);
                 }
             }
-            toml::de::DeValue::Array(items) => values.extend(items.iter().rev()),
-            toml::de::DeValue::Table(table) => {
-                let mut inner: Vec<_> = table.values().collect();
-                inner.reverse();
-                values.extend(inner);
-            }
+            toml::de::DeValue::Array(items) => values.extend(items.iter()),
+            toml::de::DeValue::Table(table) => values.extend(table.values()),
             _ => {}
         }
     }
-    None
+    let span = first?;
+    let spelt = source.get(span.clone()).unwrap_or("").trim();
+    Some((span, too_small(spelt)))
 }
 
 /// One real number, read without a silent rounding to infinity or zero.
@@ -338,6 +337,9 @@ mod tests {
         ] {
             assert_eq!(find(fine), None, "{fine}");
         }
+        // The first in the file, whatever the order of the keys.
+        let two = "[z]\na = 1e-400\n[a]\nb = 2e-400\n";
+        assert_eq!(&two[find(two).unwrap().0], "1e-400");
         // A scene that does not parse is left to the parse's own error.
         assert_eq!(find("a = 1e-400\nb = \n"), None);
     }
