@@ -196,3 +196,26 @@ fn a_pixel_that_is_not_a_number_fails_by_name() {
     assert_ne!(difference[3], Vec3A::ZERO);
     fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The report into `/dev/full` ends with a message and status 2; it
+/// panicked with status 101 ("failed printing to stdout").
+#[test]
+fn a_report_that_cannot_be_written_ends_with_a_message_not_a_panic() {
+    let Ok(full) = fs::OpenOptions::new().write(true).open("/dev/full") else {
+        return; // Not Linux: there is no full device to write to.
+    };
+    let dir = folder("full");
+    let output = Command::new(env!("CARGO_BIN_EXE_compare"))
+        .args(["image.exr", "reference.exr"])
+        .current_dir(&dir)
+        .stdout(std::process::Stdio::from(full))
+        .output()
+        .expect("the compare binary runs");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{stderr}");
+    assert_eq!(
+        stderr.trim_end(),
+        "error: cannot write to standard output: the disk is full"
+    );
+    fs::remove_dir_all(&dir).unwrap();
+}

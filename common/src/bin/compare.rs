@@ -251,12 +251,12 @@ fn run(args: &Args) -> Result<bool, String> {
         None => None,
     };
     let metrics = image_metrics(&image, &reference);
-    println!("image            {}", printable_path(&args.image));
-    println!("reference        {}", printable_path(&args.reference));
-    println!("RMSE             {:.6}", metrics.rmse);
-    println!("relative mse     {:.6}", metrics.relative_mse);
-    println!("mean rel. error  {:.6}", metrics.mean_relative_error);
-    println!("max abs. diff.   {:.6}", metrics.max_abs_difference);
+    common::say!("image            {}", printable_path(&args.image));
+    common::say!("reference        {}", printable_path(&args.reference));
+    common::say!("RMSE             {:.6}", metrics.rmse);
+    common::say!("relative mse     {:.6}", metrics.relative_mse);
+    common::say!("mean rel. error  {:.6}", metrics.mean_relative_error);
+    common::say!("max abs. diff.   {:.6}", metrics.max_abs_difference);
     // A render should hold no NaN or infinite pixel: one that does fails
     // the comparison, whatever its metrics and threshold say.
     let mut all_finite = true;
@@ -264,7 +264,7 @@ fn run(args: &Args) -> Result<bool, String> {
         if let Some((count, first)) = non_finite(pixels) {
             all_finite = false;
             let (x, y) = (first % width as usize, first / width as usize);
-            println!(
+            common::say!(
                 "not finite       {count} pixel{} of {what}, the first at x {x}, y {y}: {}",
                 if count == 1 { "" } else { "s" },
                 described(pixels[first])
@@ -280,9 +280,10 @@ fn run(args: &Args) -> Result<bool, String> {
             reference_variance,
             args.z_threshold,
         );
-        println!(
+        common::say!(
             "z-test pass rate {:.4} (|z| < {})",
-            report.pass_rate, args.z_threshold
+            report.pass_rate,
+            args.z_threshold
         );
         z_fail = Some(1.0 - report.pass_rate);
     }
@@ -325,8 +326,8 @@ fn run(args: &Args) -> Result<bool, String> {
             (None, View::Relative) => "the default, an error of 100%; --scale changes it",
             (None, _) => "this image's own largest; pass --scale to share one between images",
         };
-        println!("difference       {}", printable_path(path));
-        println!("  colours        {range} ({fixed})");
+        common::say!("difference       {}", printable_path(path));
+        common::say!("  colours        {range} ({fixed})");
     }
     let Some(threshold) = args.threshold else {
         return Ok(all_finite);
@@ -338,7 +339,7 @@ fn run(args: &Args) -> Result<bool, String> {
         Metric::ZFail => z_fail.ok_or("--metric z-fail needs --variance")?,
     };
     let pass = value <= threshold;
-    println!(
+    common::say!(
         "{} = {value:.6} {} threshold {}",
         args.metric.label(),
         if pass { "<=" } else { ">" },
@@ -362,12 +363,15 @@ fn described(pixel: Vec3A) -> String {
 }
 
 fn main() -> ExitCode {
+    // A report that cannot be written is an error of use, not a failed
+    // comparison (status 1).
+    common::cli::console::set_failure_status(2);
     let args = common::cli::usage::parsed::<Args>();
     match run(&args) {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::from(1),
         Err(message) => {
-            eprintln!("error: {}", printable_lines(&message));
+            common::tell!("error: {}", printable_lines(&message));
             ExitCode::from(2)
         }
     }

@@ -14,6 +14,7 @@
 //! ([`outputs`]): none may name an input, and each must be a file in a
 //! folder that exists.
 
+pub mod console;
 pub mod outputs;
 mod summary;
 pub mod usage;
@@ -203,7 +204,7 @@ where
         Err(message) => {
             // Whatever the message echoes (a path, a name), no control
             // character reaches the terminal.
-            eprintln!("error: {}", crate::printable::printable_lines(&message));
+            crate::tell!("error: {}", crate::printable::printable_lines(&message));
             ExitCode::FAILURE
         }
     }
@@ -319,7 +320,7 @@ where
     }
     // Said even with --quiet: the image holds values the scene did not.
     for warning in summary::repair_warnings(&result, &settings) {
-        eprintln!("{warning}");
+        crate::tell!("{warning}");
     }
     if !args.quiet {
         let strategy = flags.strategy(&settings);
@@ -332,7 +333,7 @@ where
             render: &result,
             output: &args.output,
         };
-        eprintln!("{}", line.line(args.stats));
+        crate::tell!("{}", line.line(args.stats));
     }
     Ok(())
 }

@@ -82,7 +82,7 @@ pub fn exit_with(error: clap::Error) -> ! {
         | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => error.exit(),
         _ => {
             let message = error.render().ansi().to_string();
-            eprint!("{}", crate::printable::printable_lines(&message));
+            crate::tell!("{}", crate::printable::printable_lines(&message).trim_end());
             std::process::exit(error.exit_code())
         }
     }

@@ -225,9 +225,10 @@ fn main() -> std::process::ExitCode {
     // With no count measured there is no curve: its axes would span zero to
     // infinity, and plotters ran out of memory placing their ticks.
     if args.max_spheres < COUNTS[0] {
-        eprintln!(
+        common::tell!(
             "error: --max-spheres must be at least {}, the fewest spheres measured, got {}",
-            COUNTS[0], args.max_spheres
+            COUNTS[0],
+            args.max_spheres
         );
         return std::process::ExitCode::FAILURE;
     }
@@ -240,7 +241,7 @@ fn main() -> std::process::ExitCode {
         (None, false) => workspace.join("target/reports"),
     };
     if let Err(message) = common::cli::outputs::prepare_tool_folder(&folder, "acceleration.svg") {
-        eprintln!("error: {message}");
+        common::tell!("error: {message}");
         return std::process::ExitCode::FAILURE;
     }
     let rows: Vec<Row> = COUNTS
@@ -248,9 +249,10 @@ fn main() -> std::process::ExitCode {
         .filter(|&&count| count <= args.max_spheres)
         .map(|&count| {
             let row = measure(count);
-            eprintln!(
+            common::tell!(
                 "{count} spheres: {:.0} ns/ray with the hierarchy, {:.0} without",
-                row.hierarchy_ns, row.linear_ns
+                row.hierarchy_ns,
+                row.linear_ns
             );
             row
         })
@@ -258,7 +260,7 @@ fn main() -> std::process::ExitCode {
     let cover = match one_weekend(workspace) {
         Ok(text) => text,
         Err(message) => {
-            eprintln!("error: {message}");
+            common::tell!("error: {message}");
             return std::process::ExitCode::FAILURE;
         }
     };
@@ -271,17 +273,17 @@ fn main() -> std::process::ExitCode {
         let path = folder.join(name);
         // Atomically, as every output of the course: never half a table.
         if let Err(message) = common::image_io::write_atomically(&path, text.as_bytes()) {
-            eprintln!("error: {message}");
+            common::tell!("error: {message}");
             return std::process::ExitCode::FAILURE;
         }
-        println!("wrote {}", path.display());
+        common::say!("wrote {}", path.display());
     }
     let path = folder.join("acceleration.svg");
     if let Err(message) = plot(&rows, &path) {
-        eprintln!("error: {message}");
+        common::tell!("error: {message}");
         return std::process::ExitCode::FAILURE;
     }
-    println!("wrote {}", path.display());
+    common::say!("wrote {}", path.display());
     std::process::ExitCode::SUCCESS
 }
 

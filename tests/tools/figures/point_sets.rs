@@ -109,16 +109,16 @@ fn main() -> std::process::ExitCode {
         (None, false) => workspace.join("target/point-sets"),
     };
     if let Err(message) = common::cli::outputs::prepare_tool_folder(&folder, "independent.svg") {
-        eprintln!("error: {message}");
+        common::tell!("error: {message}");
         return std::process::ExitCode::FAILURE;
     }
     for kind in SamplerKind::ALL {
         let path = folder.join(format!("{}.svg", kind.name()));
         if let Err(message) = draw(kind, &path) {
-            eprintln!("error: {message}");
+            common::tell!("error: {message}");
             return std::process::ExitCode::FAILURE;
         }
-        println!("wrote {}", path.display());
+        common::say!("wrote {}", path.display());
     }
     std::process::ExitCode::SUCCESS
 }

@@ -125,7 +125,7 @@ fn run(args: &Args) -> Result<(), String> {
     print!("{text}");
     let path = folder.join("ray-tree.md");
     common::image_io::write_atomically(&path, text.as_bytes())?;
-    eprintln!("wrote {}", path.display());
+    common::tell!("wrote {}", path.display());
     Ok(())
 }
 
@@ -133,7 +133,7 @@ fn main() -> std::process::ExitCode {
     match run(&common::cli::usage::parsed::<Args>()) {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("error: {message}");
+            common::tell!("error: {message}");
             std::process::ExitCode::FAILURE
         }
     }

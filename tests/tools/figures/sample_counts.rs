@@ -93,11 +93,11 @@ fn run(book: bool) -> Result<(), String> {
         .collect();
     let image = images.join("adaptive-counts.png");
     write_linear_image(&image, settings.width, settings.height, &grey)?;
-    println!("wrote {}", image.display());
+    common::say!("wrote {}", image.display());
     let note = format!("Every pixel's pilot took {} of them.", pilot_spp(&settings));
     let text = texts.join("adaptive-counts.txt");
     common::image_io::write_atomically(&text, summary(&counts, &note).as_bytes())?;
-    println!("wrote {}", text.display());
+    common::say!("wrote {}", text.display());
     Ok(())
 }
 
@@ -105,7 +105,7 @@ fn main() -> std::process::ExitCode {
     match run(common::cli::usage::parsed::<Args>().book) {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("error: {message}");
+            common::tell!("error: {message}");
             std::process::ExitCode::FAILURE
         }
     }

@@ -101,7 +101,7 @@ pub fn table(
         let _ = write!(markdown, "| {depth} | {}", 16u64.pow(depth));
         for (name, tracer) in &forms {
             let (rays, seconds) = cost(tracer, scene, &settings, runs);
-            eprintln!("depth {depth}, {name}: {rays:.1} rays per sample, {seconds:.3} s");
+            common::tell!("depth {depth}, {name}: {rays:.1} rays per sample, {seconds:.3} s");
             let _ = write!(markdown, " | {rays:.1} | {seconds:.3}");
             let _ = writeln!(csv, "{depth},{name},{rays:.3},{seconds:.6}");
         }

@@ -129,7 +129,7 @@ fn reference(
     if let Ok((width, height, pixels)) = read_linear_image(&path)
         && (width, height) == (settings.width, settings.height)
     {
-        eprintln!("reference: cached {}", path.display());
+        common::tell!("reference: cached {}", path.display());
         let variance = vec![Default::default(); pixels.len()];
         return Ok(Film {
             width,
@@ -148,17 +148,18 @@ fn reference(
         common::cli::outputs::prepare_tool_folder(&cache, &file)
     });
     if let Err(message) = &cached {
-        eprintln!("warning: the reference will not be cached: {message}");
+        common::tell!("warning: the reference will not be cached: {message}");
     }
-    eprintln!(
+    common::tell!(
         "reference: rendering {} at {} spp ...",
-        chapter.scene, settings.spp
+        chapter.scene,
+        settings.spp
     );
     let film = (chapter.reference)(scene, settings).film;
     if cached.is_ok()
         && let Err(message) = write_linear_image(&path, film.width, film.height, &film.pixels)
     {
-        eprintln!("warning: the reference was not cached: {message}");
+        common::tell!("warning: the reference was not cached: {message}");
     }
     Ok(film)
 }
@@ -201,14 +202,18 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
         for &spp in &args.spp {
             let settings = RenderSettings { spp, ..base };
             if let Err(message) = (strategy.accepts)(&settings) {
-                eprintln!("skip {} at {spp} spp: {message}", strategy.strategy.name);
+                common::tell!("skip {} at {spp} spp: {message}", strategy.strategy.name);
                 continue;
             }
             let runs = args.runs as usize;
             let row = measure(&strategy.strategy, &scene, &settings, runs, &reference);
-            eprintln!(
+            common::tell!(
                 "{:>14} {:>5} spp: {:.3} s, RMSE {:.5}, efficiency {:.3e}",
-                row.strategy, row.spp, row.seconds, row.rmse, row.efficiency
+                row.strategy,
+                row.spp,
+                row.seconds,
+                row.rmse,
+                row.efficiency
             );
             rows.push(row);
         }
@@ -233,7 +238,7 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
         chapter.title,
         &out.join(format!("{}.svg", chapter.name)),
     )?;
-    eprintln!("wrote {}/{}.{{csv,md,svg}}", out.display(), chapter.name);
+    common::tell!("wrote {}/{}.{{csv,md,svg}}", out.display(), chapter.name);
     let input = chapters::ExtraInput {
         scene: &scene,
         settings: &base,
@@ -251,7 +256,7 @@ fn report(chapter: &chapters::Chapter, args: &Args) -> Result<(), String> {
         };
         write("md", &extra.markdown)?;
         write("csv", &extra.csv)?;
-        eprintln!("wrote {}/{name}.{{csv,md}}", out.display());
+        common::tell!("wrote {}/{name}.{{csv,md}}", out.display());
     }
     Ok(())
 }
@@ -269,7 +274,7 @@ fn main() -> ExitCode {
             .iter()
             .map(|c| format!("{} (chapter {})", c.name, c.number))
             .collect();
-        eprintln!(
+        common::tell!(
             "error: no report matches; the reports are: {}",
             known.join(", ")
         );
@@ -277,7 +282,7 @@ fn main() -> ExitCode {
     }
     for chapter in selected {
         if let Err(message) = report(chapter, &args) {
-            eprintln!("error: {message}");
+            common::tell!("error: {message}");
             return ExitCode::FAILURE;
         }
     }
