@@ -17,6 +17,7 @@ mod harness;
 mod bad_input;
 mod bad_input_limits;
 mod chain;
+mod full_streams;
 mod interrupted_write;
 mod materials;
 mod out_of_memory;
