@@ -28,6 +28,20 @@ impl ImageFormat {
         {
             Some("png") => Ok(Self::Png),
             Some("exr") => Ok(Self::Exr),
+            // `.png` alone is a hidden file's name with no extension.
+            _ if path
+                .file_name()
+                .and_then(|name| name.to_str())
+                .is_some_and(|name| {
+                    [".png", ".exr"].contains(&name.to_ascii_lowercase().as_str())
+                }) =>
+            {
+                Err(format!(
+                    "cannot tell the image format of {}: that is an extension with no name \
+                     before it; name the file, as in out.png",
+                    shortened_path(path)
+                ))
+            }
             _ => Err(format!(
                 "cannot tell the image format of {}: an image's name must end in .png or .exr",
                 shortened_path(path)

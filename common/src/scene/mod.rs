@@ -394,6 +394,15 @@ impl Scene {
 
 /// The scene file at `path` could not be opened or read.
 fn unreadable(path: &Path, error: &std::io::Error) -> SceneError {
+    // `-` means standard input to many programs; here it is a file name.
+    if path == Path::new("-") && error.kind() == std::io::ErrorKind::NotFound {
+        return SceneError::whole_file(
+            path,
+            "cannot read the scene file: there is no file named `-` (to read the scene from \
+             standard input, name /dev/stdin)"
+                .to_string(),
+        );
+    }
     SceneError::whole_file(
         path,
         format!(

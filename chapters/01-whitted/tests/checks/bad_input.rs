@@ -1469,6 +1469,22 @@ const ROWS: &[Row] = &[
     // value is missing, where clap said "a value is required" for some
     // flags and took `-inf` for an unknown flag `-i` on others.
     Row {
+        name: "output_named_only_by_its_extension",
+        // A hidden file's name: Rust sees no extension in `.png` at all.
+        args: &["SCENE", "-o", "DIR/.png"],
+        stderr: &["DIR/.png: that is an extension with no name before it; name the file"],
+        ..DEFAULT
+    },
+    Row {
+        name: "scene_named_dash_for_standard_input",
+        args: &["-", "-o", "DIR/out.png"],
+        stdin: Some(valid!()),
+        stderr: &[
+            "there is no file named `-` (to read the scene from standard input, name /dev/stdin)",
+        ],
+        ..DEFAULT
+    },
+    Row {
         name: "spp_without_its_value",
         args: &["SCENE", "-o", "DIR/out.png", "--spp", "--quiet"],
         code: 2,
