@@ -104,7 +104,7 @@ pub(super) fn habit(message: &str, source: &str, at: usize) -> Option<String> {
 /// The value-like word of `source` around byte `at`: from the last space,
 /// `=`, `[`, `,` or `{` before it to the first space, `,`, `]`, `}` or `#`
 /// after it.
-fn token_at(source: &str, at: usize) -> &str {
+pub(super) fn token_at(source: &str, at: usize) -> &str {
     let at = at.min(source.len());
     if !source.is_char_boundary(at) {
         return "";

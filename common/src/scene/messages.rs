@@ -161,12 +161,9 @@ pub fn rewrite(message: &str, source: &str, span: Option<Range<usize>>) -> Strin
     }
     if message == "floating-point number overflowed" {
         // `1e400`, beyond even f64: said as `1e39` is (`values.rs`).
-        let number: String = here
-            .chars()
-            .take_while(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '+' | '-'))
-            .collect();
+        let number = super::habits::token_at(source, at);
         if !number.is_empty() {
-            message = super::values::too_large(&number);
+            message = super::values::too_large(number);
         }
     }
     // Slips from other languages, in TOML's rules (`habits.rs`).

@@ -125,7 +125,8 @@ fn reference(
     )
         .hash(&mut hasher);
     let cache = workspace_root().join("target/report-cache");
-    let path = cache.join(format!("{}-{:016x}.exr", chapter.name, hasher.finish()));
+    let file = format!("{}-{:016x}.exr", chapter.name, hasher.finish());
+    let path = cache.join(&file);
     if let Ok((width, height, pixels)) = read_linear_image(&path)
         && (width, height) == (settings.width, settings.height)
     {
@@ -141,12 +142,7 @@ fn reference(
     // The cache only saves time: a folder it cannot use is said before the
     // reference is rendered (which may take minutes), and the report goes
     // on without it.
-    let file = path
-        .file_name()
-        .map(|name| name.to_string_lossy().into_owned());
-    let cached = file.map_or(Err("no file name".to_string()), |file| {
-        common::cli::outputs::prepare_tool_folder(&cache, &file)
-    });
+    let cached = common::cli::outputs::prepare_tool_folder(&cache, &file);
     if let Err(message) = &cached {
         common::tell!("warning: the reference will not be cached: {message}");
     }
