@@ -9,6 +9,9 @@
 #
 # COMPARE_FLAGS adds flags to every render, to time another strategy than
 # the default: COMPARE_FLAGS="--sampler sobol --spp 64" tests/compare-builds.sh ...
+# COMPARE_SCENES replaces the renders, as "binary scene" pairs separated by
+# commas (each chapter's binary is named as its package):
+# COMPARE_SCENES="depth-of-field scenes/thin-lens.toml" tests/compare-builds.sh ...
 #
 # Prints every run's wall time and the binary's own summary line, then the
 # mean wall time per commit and scene. Say how loaded the machine was: the
@@ -22,18 +25,27 @@ rounds="${3:-5}"
 work="target/compare-builds"
 mkdir -p "$work"
 
+scenes=("whitted scenes/whitted.toml" "soft-shadows scenes/soft-shadows.toml")
+if [[ -n "${COMPARE_SCENES:-}" ]]; then
+    IFS=, read -r -a scenes <<< "$COMPARE_SCENES"
+fi
+packages=()
+for entry in "${scenes[@]}"; do
+    read -r binary _ <<< "$entry"
+    packages+=(-p "$binary")
+done
+
 build() {
     local commit="$1" dir="$work/$1"
     if [[ ! -d "$dir" ]]; then
         git worktree add --detach -q "$dir" "$commit"
     fi
-    (cd "$dir" && cargo build --release -q -p whitted -p soft-shadows)
+    (cd "$dir" && cargo build --release -q "${packages[@]}")
 }
 build "$before"
 build "$after"
 
 uptime
-scenes=("whitted scenes/whitted.toml" "soft-shadows scenes/soft-shadows.toml")
 read -r -a flags <<< "${COMPARE_FLAGS:-}"
 echo "flags: ${flags[*]:-(none)}"
 results="$(mktemp)"
