@@ -22,6 +22,12 @@ pub struct Camera {
     pub half_right: Vec3A,
     /// Image-plane vector spanning half the image height at unit distance.
     pub half_up: Vec3A,
+    /// Unit vector along the image's rows, to the right: `half_right`'s
+    /// direction, kept so that a lens (chapter 4) need not normalise it
+    /// for every camera ray.
+    pub right: Vec3A,
+    /// Unit vector along the image's columns, upwards.
+    pub up: Vec3A,
     /// Image width in pixels.
     pub width: u32,
     /// Image height in pixels.
@@ -52,6 +58,8 @@ impl Camera {
             forward,
             half_right: right * half_width,
             half_up: true_up * half_height,
+            right,
+            up: true_up,
             width,
             height,
         }
@@ -138,16 +146,6 @@ impl Lens {
 }
 
 impl Camera {
-    /// Unit vector along the image's rows, to the right.
-    pub fn right(&self) -> Vec3A {
-        self.half_right.normalize()
-    }
-
-    /// Unit vector along the image's columns, upwards.
-    pub fn up(&self) -> Vec3A {
-        self.half_up.normalize()
-    }
-
     /// The width of one pixel on the image plane, one unit in front of the
     /// eye (pixels are square).
     pub fn pixel_size(&self) -> f32 {

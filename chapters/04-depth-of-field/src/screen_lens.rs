@@ -78,8 +78,8 @@ mod tests {
             assert_relative_eq!(offset.dot(camera.forward), 1.0, epsilon = 1e-6);
             let on_film = offset - camera.forward;
             let pixels = Vec2::new(
-                on_film.dot(camera.right()) - camera.film_to_image_plane(film).dot(camera.right()),
-                camera.film_to_image_plane(film).dot(camera.up()) - on_film.dot(camera.up()),
+                on_film.dot(camera.right) - camera.film_to_image_plane(film).dot(camera.right),
+                camera.film_to_image_plane(film).dot(camera.up) - on_film.dot(camera.up),
             ) / camera.pixel_size();
             assert_relative_eq!(pixels, (u - Vec2::splat(0.5)) * 16.0, epsilon = 1e-3);
             let t = (focal_point - ray.origin).dot(ray.direction);

@@ -42,7 +42,7 @@ pub fn thin_lens_ray(camera: &Camera, lens: &ThinLens, film: Vec2, u: Vec2) -> R
     // by the focus distance it reaches the plane of focus.
     let focus_point = camera.film_to_image_plane(film) * lens.focus_distance;
     let point = aperture_point(lens, u);
-    let origin = point.x * camera.right() + point.y * camera.up();
+    let origin = point.x * camera.right + point.y * camera.up;
     // Both points are relative to the eye, so that the direction is not
     // computed from two large coordinates far from the origin.
     Ray::new(camera.eye + origin, (focus_point - origin).normalize())
@@ -65,7 +65,7 @@ pub fn circle_of_confusion_pixels(camera: &Camera, lens: &ThinLens, depth: f32) 
 /// origin's offset from the eye along the camera's right and up axes.
 pub fn lens_coordinates(camera: &Camera, origin: Vec3A) -> Vec2 {
     let offset = origin - camera.eye;
-    Vec2::new(offset.dot(camera.right()), offset.dot(camera.up()))
+    Vec2::new(offset.dot(camera.right), offset.dot(camera.up))
 }
 
 #[cfg(test)]
