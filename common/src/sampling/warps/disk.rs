@@ -13,8 +13,8 @@
 //! in the book; the one here is derived from the forward map directly (see
 //! [`uniform_disk_concentric_to_square`]).
 
-use crate::math::Vec2;
-use std::f32::consts::{FRAC_1_PI, FRAC_PI_2, FRAC_PI_4};
+use crate::math::{Vec2, sin_cos_small};
+use std::f32::consts::{FRAC_1_PI, FRAC_PI_4};
 
 // ANCHOR: square_to_uniform_disk_concentric
 /// The point of the unit disk that `u` in `[0, 1)²` maps to, uniformly by
@@ -27,12 +27,16 @@ pub fn square_to_uniform_disk_concentric(u: Vec2) -> Vec2 {
     if offset == Vec2::ZERO {
         return Vec2::ZERO;
     }
-    let (radius, angle) = if offset.x.abs() > offset.y.abs() {
-        (offset.x, FRAC_PI_4 * (offset.y / offset.x))
+    // In the left and right triangles the angle is φ = (π/4) y/x; in the
+    // top and bottom ones it is π/2 − φ with φ = (π/4) x/y, whose cosine
+    // is sin φ and whose sine is cos φ. Either way φ lies in [−π/4, π/4],
+    // where two short polynomials give its sine and cosine to an ulp.
+    let (radius, (sin, cos)) = if offset.x.abs() > offset.y.abs() {
+        (offset.x, sin_cos_small(FRAC_PI_4 * (offset.y / offset.x)))
     } else {
-        (offset.y, FRAC_PI_2 - FRAC_PI_4 * (offset.x / offset.y))
+        let (sin, cos) = sin_cos_small(FRAC_PI_4 * (offset.x / offset.y));
+        (offset.y, (cos, sin))
     };
-    let (sin, cos) = libm::sincosf(angle);
     radius * Vec2::new(cos, sin)
 }
 // ANCHOR_END: square_to_uniform_disk_concentric
