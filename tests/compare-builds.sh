@@ -64,5 +64,10 @@ for round in $(seq "$rounds"); do
     done
 done
 uptime
-echo "mean wall time over $rounds rounds (seconds):"
-awk '{key = $1 " " $2; sum[key] += $3; n[key]++} END {for (k in sum) printf "  %s %.3f\n", k, sum[k] / n[k]}' "$results" | sort
+echo "wall time over $rounds rounds (seconds): mean, median"
+# The median too: on a shared machine one run in a few can take a fifth
+# longer, which moves the mean of five by more than a change's effect.
+sort -k1,2 -k3,3n "$results" | awk '
+    function report() { if (n) printf "  %s %.3f %.3f\n", key, sum / n, (n % 2 ? v[(n + 1) / 2] : (v[n / 2] + v[n / 2 + 1]) / 2) }
+    { k = $1 " " $2; if (k != key) { report(); key = k; n = 0; sum = 0 } v[++n] = $3; sum += $3 }
+    END { report() }'
