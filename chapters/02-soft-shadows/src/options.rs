@@ -13,7 +13,7 @@ pub struct SoftShadowFlags {
     #[arg(long, value_enum)]
     pub light_sampling: Option<LightSampling>,
     /// Shadow rays per visible point and light, a perfect square k² (the 2005 project's 16 = 4x4); default one per camera sample, stratified across the pixel; overrides the scene.
-    #[arg(long, value_parser = common::cli::usage::whole_number::<u32>)]
+    #[arg(long, value_parser = common::cli::usage::setting_number("shadow_rays"))]
     pub shadow_rays: Option<u32>,
     /// With --shadow-rays: a fresh jitter per shadow test (random_jitter, default) or one for the whole render (constant_jitter); overrides the scene.
     #[arg(long, value_enum)]

@@ -16,7 +16,7 @@ pub struct RoughReflectionFlags {
     #[arg(long, value_enum)]
     pub gloss_estimator: Option<GlossEstimator>,
     /// Rays per rough hit, a perfect square k² (the 2005 project's 16 = 4x4), traced at every rough hit; default one per camera sample, stratified across the pixel; overrides the scene.
-    #[arg(long, value_parser = common::cli::usage::whole_number::<u32>)]
+    #[arg(long, value_parser = common::cli::usage::setting_number("gloss_rays"))]
     pub gloss_rays: Option<u32>,
 }
 

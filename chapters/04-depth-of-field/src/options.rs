@@ -18,7 +18,7 @@ pub struct DepthOfFieldFlags {
     #[command(flatten)]
     pub rough_reflection: RoughReflectionFlags,
     /// Lens positions per pixel in a fixed k x k pattern, a perfect square dividing spp (the 2005 project's 16 = 4x4); default one point per camera sample from the sampler's lens dimension. Overrides the scene's [render] lens_samples.
-    #[arg(long, value_parser = common::cli::usage::whole_number::<u32>)]
+    #[arg(long, value_parser = common::cli::usage::setting_number("lens_samples"))]
     pub lens_samples: Option<u32>,
     /// How the lens points are placed, if not as the render's --sampler; overrides the scene's [render] lens_sampler.
     #[arg(long, value_enum)]

@@ -16,7 +16,7 @@ pub struct MotionBlurFlags {
     #[arg(long, value_enum)]
     pub time_scheme: Option<TimeScheme>,
     /// Distinct instants per pixel, from 1 to spp (sample i takes instant i mod N); default one per sample.
-    #[arg(long, value_parser = common::cli::usage::whole_number::<u32>)]
+    #[arg(long, value_parser = common::cli::usage::setting_number("time_samples"))]
     pub time_samples: Option<u32>,
 }
 

@@ -47,7 +47,7 @@ pub struct RenderArgs {
     #[arg(short, long, default_value = "out.png")]
     pub output: PathBuf,
     /// Samples per pixel (a perfect square for the stratified and fixed_pattern samplers); overrides the scene.
-    #[arg(long, value_parser = usage::whole_number::<u32>)]
+    #[arg(long, value_parser = usage::setting_number("spp"))]
     pub spp: Option<u32>,
     /// How samples are placed (default: stratified in chapter 1, sobol from chapter 2 on); overrides the scene.
     #[arg(long, value_enum)]
@@ -56,16 +56,16 @@ pub struct RenderArgs {
     #[arg(long, value_parser = usage::whole_number::<u64>)]
     pub seed: Option<u64>,
     /// Image width in pixels; overrides the scene.
-    #[arg(long, value_parser = usage::whole_number::<u32>)]
+    #[arg(long, value_parser = usage::setting_number("width"))]
     pub width: Option<u32>,
     /// Image height in pixels; overrides the scene.
-    #[arg(long, value_parser = usage::whole_number::<u32>)]
+    #[arg(long, value_parser = usage::setting_number("height"))]
     pub height: Option<u32>,
     /// Worker threads (default: one per core); the image does not depend on it.
     #[arg(long, value_parser = usage::whole_number::<usize>)]
     pub threads: Option<usize>,
     /// Maximum number of reflection/refraction bounces; overrides the scene.
-    #[arg(long, value_parser = usage::whole_number::<u32>)]
+    #[arg(long, value_parser = usage::setting_number("max_depth"))]
     pub max_depth: Option<u32>,
     /// Print no progress bar and no summary.
     #[arg(short, long)]

@@ -98,12 +98,40 @@ pub fn whole_number<T>(text: &str) -> Result<T, String>
 where
     T: std::str::FromStr<Err = std::num::ParseIntError> + num_traits::Bounded + std::fmt::Display,
 {
+    parse_whole_number(text, || format!("it can be at most {}", T::max_value()))
+}
+
+/// [`whole_number`] for the render setting `name` (`--spp`): a number too
+/// large for its type is told the values the setting allows
+/// ([`crate::render::allowed_values`]), "expected a whole number from 1 to
+/// 65536", not its type's largest, which the setting would refuse too.
+pub fn setting_number(
+    name: &'static str,
+) -> impl Fn(&str) -> Result<u32, String> + Clone + Send + Sync + 'static {
+    // A misspelt name would fall back to the type's range: every test that
+    // parses a command line builds this parser, and says so.
+    debug_assert!(
+        crate::render::allowed_values(name).is_some(),
+        "`{name}` is not a whole-number render setting"
+    );
+    move |text| {
+        parse_whole_number(text, || match crate::render::allowed_values(name) {
+            Some(allowed) => format!("expected {allowed}"),
+            None => format!("it can be at most {}", u32::MAX),
+        })
+    }
+}
+
+/// [`whole_number`], with `too_large` saying what to write instead of a
+/// number beyond the type.
+fn parse_whole_number<T>(text: &str, too_large: impl FnOnce() -> String) -> Result<T, String>
+where
+    T: std::str::FromStr<Err = std::num::ParseIntError>,
+{
     use std::num::IntErrorKind;
     text.parse::<T>().map_err(|error| match error.kind() {
         IntErrorKind::Empty => "expected a whole number, got nothing".to_string(),
-        IntErrorKind::PosOverflow => {
-            format!("{text} is too large: it can be at most {}", T::max_value())
-        }
+        IntErrorKind::PosOverflow => format!("{text} is too large: {}", too_large()),
         _ if is_a_flag(text) => format!("expected a whole number, {}", flag_instead(text)),
         _ if text.starts_with('-') && text[1..].bytes().all(|b| b.is_ascii_digit()) => {
             "expected a whole number, not a negative one".to_string()
@@ -198,6 +226,19 @@ mod tests {
         assert_eq!(
             refused("99999999999"),
             "99999999999 is too large: it can be at most 4294967295"
+        );
+    }
+
+    #[test]
+    fn a_setting_too_large_for_its_type_is_told_its_own_range() {
+        assert_eq!(setting_number("spp")("16"), Ok(16));
+        assert_eq!(
+            setting_number("lens_samples")("99999999999").unwrap_err(),
+            "99999999999 is too large: expected a perfect square from 1 to 65536"
+        );
+        assert_eq!(
+            setting_number("spp")("-1").unwrap_err(),
+            "expected a whole number, not a negative one"
         );
     }
 

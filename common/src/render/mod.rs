@@ -19,7 +19,7 @@ pub use defaults::SamplingDefaults;
 pub use settings::{
     GlossSettings, MAX_DEPTH, MAX_DIMENSION, MAX_GLOSS_RAYS, MAX_LENS_SAMPLES, MAX_PIXELS,
     MAX_SHADOW_RAYS, MAX_SPP, MotionSettings, RenderSettings, SoftShadowSettings, TimeScheme,
-    check_lens_samples,
+    allowed_values, check_lens_samples,
 };
 
 use crate::film::{Film, PixelAccumulator, SampleRepairs};

@@ -251,6 +251,23 @@ impl Default for RenderSettings {
     }
 }
 
+/// The values the whole-number setting `name` allows, in words, as its own
+/// check gives them: for the messages that refuse a value of the wrong
+/// type (`spp = -1`, `spp = 1.5`, `--spp 99999999999`) before that check
+/// can run. `None` for any other name.
+pub fn allowed_values(name: &str) -> Option<String> {
+    Some(match name {
+        "width" | "height" => format!("a whole number from 1 to {MAX_DIMENSION}"),
+        "spp" => format!("a whole number from 1 to {MAX_SPP}"),
+        "max_depth" => format!("a whole number from 0 to {MAX_DEPTH}"),
+        "shadow_rays" => format!("a perfect square from 1 to {MAX_SHADOW_RAYS}"),
+        "gloss_rays" => format!("a perfect square from 1 to {MAX_GLOSS_RAYS}"),
+        "lens_samples" => format!("a perfect square from 1 to {MAX_LENS_SAMPLES}"),
+        "time_samples" => "a whole number from 1 to the samples per pixel".to_string(),
+        _ => return None,
+    })
+}
+
 impl RenderSettings {
     /// Checks every limit; the error names the setting and what is allowed.
     pub fn check(&self) -> Result<(), String> {

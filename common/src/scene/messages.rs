@@ -103,6 +103,26 @@ fn cap_quoted(message: &str) -> String {
     out
 }
 
+/// The bare key whose value starts at byte `at` of `source` (`spp` in
+/// `spp = -1`, in `render.spp = -1` and in `{ spp = -1 }`), or "" if the
+/// text before the value is not `key =`.
+fn key_before(source: &str, at: usize) -> &str {
+    let Some(before) = source.get(..at) else {
+        return "";
+    };
+    let Some(before) = before.trim_end_matches([' ', '\t']).strip_suffix('=') else {
+        return "";
+    };
+    let before = before.trim_end_matches([' ', '\t']);
+    let start = before
+        .char_indices()
+        .rev()
+        .take_while(|&(_, c)| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+        .last()
+        .map_or(before.len(), |(i, _)| i);
+    &before[start..]
+}
+
 /// True if `text` starts like a TOML date or time (`1979-05-27`, `07:32`).
 fn looks_like_datetime(text: &str) -> bool {
     let bytes = text.as_bytes();
@@ -129,6 +149,15 @@ pub fn rewrite(message: &str, source: &str, span: Option<Range<usize>>) -> Strin
     let mut message = message.to_string();
     if message.starts_with("invalid type: map") && looks_like_datetime(here) {
         message = message.replacen("map", "date-time (TOML dates are not numbers)", 1);
+    }
+    // A whole-number setting refused for its type (`spp = -1`, `spp = 1.5`)
+    // is told the values the setting allows, not those of its type: "from
+    // 0 to 4294967295" would offer 0 and 100000 samples, which the
+    // setting's own check then refuses.
+    if let Some(head) = message.strip_suffix("expected u32")
+        && let Some(allowed) = crate::render::allowed_values(key_before(source, at))
+    {
+        message = format!("{head}expected {allowed}");
     }
     for (serde_type, spelled) in [
         ("u32", "a whole number from 0 to 4294967295"),
@@ -214,6 +243,37 @@ fn here_line(source: &str, line_start: usize) -> &str {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_key_of_a_value_is_found_bare_dotted_or_inline() {
+        fn value_of(source: &str) -> &str {
+            key_before(source, source.rfind('-').unwrap())
+        }
+        assert_eq!(value_of("spp = -1"), "spp");
+        assert_eq!(value_of("render.spp=-1"), "spp");
+        assert_eq!(value_of("render = { width = -1"), "width");
+        assert_eq!(value_of("é.spp = -1"), "spp");
+        assert_eq!(value_of("é = -1"), "");
+        assert_eq!(value_of("spp = [-1"), "");
+        assert_eq!(key_before("spp", 99), "");
+        // Inside a character: no key, and no panic.
+        assert_eq!(key_before("é = 1", 1), "");
+    }
+
+    #[test]
+    fn a_setting_refused_for_its_type_is_told_its_own_range() {
+        let source = "spp = -1";
+        let message = "invalid value: integer `-1`, expected u32";
+        assert_eq!(
+            rewrite(message, source, Some(6..8)),
+            "invalid value: integer `-1`, expected a whole number from 1 to 65536"
+        );
+        // A whole number with no range of its own keeps its type's.
+        assert_eq!(
+            rewrite(message, "count = -1", Some(8..10)),
+            "invalid value: integer `-1`, expected a whole number from 0 to 4294967295"
+        );
+    }
 
     #[test]
     fn numbers_are_repeated_as_a_scene_writes_them() {

@@ -567,7 +567,27 @@ const ROWS: &[Row] = &[
         scene: Some(concat!("[render]\nwidth = -5\n", camera!())),
         stderr: &[
             "SCENE:2:9: ",
-            "invalid value: integer `-5`, expected a whole number from 0 to 4294967295",
+            "invalid value: integer `-5`, expected a whole number from 1 to 16384",
+        ],
+        ..DEFAULT
+    },
+    // A setting refused for its type is told the setting's range, not the
+    // type's "from 0 to 4294967295" (which offered spp = 0 and 100000).
+    Row {
+        name: "fractional_spp_in_file",
+        scene: Some(concat!("[render]\nspp = 1.5\n", camera!())),
+        stderr: &[
+            "SCENE:2:7: ",
+            "invalid type: number `1.5`, expected a whole number from 1 to 65536",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "negative_max_depth_as_a_dotted_key",
+        scene: Some(concat!("render.max_depth = -1\n", camera!())),
+        stderr: &[
+            "SCENE:1:20: ",
+            "invalid value: integer `-1`, expected a whole number from 0 to 64",
         ],
         ..DEFAULT
     },
@@ -1497,7 +1517,7 @@ const ROWS: &[Row] = &[
         name: "spp_beyond_its_type",
         args: &["SCENE", "-o", "DIR/out.png", "--spp", "99999999999"],
         code: 2,
-        stderr: &["99999999999 is too large: it can be at most 4294967295"],
+        stderr: &["99999999999 is too large: expected a whole number from 1 to 65536"],
         ..DEFAULT
     },
     // clap echoes what was typed: escaped, as in every other message.
