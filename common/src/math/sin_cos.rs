@@ -7,8 +7,8 @@
 //! angles in `[−π/4, π/4]`, where no reduction is needed and `f32`
 //! polynomials of degree 7 and 8 are accurate to within an ulp: Moshier's
 //! Cephes `sinf` and `cosf` kernels, the ones Dr.Jit (Mitsuba 3's array
-//! library) evaluates too. On chapter 4's thin-lens scene they took 40
-//! fewer instructions per camera ray than `sincosf` (callgrind).
+//! library) evaluates too. They skip the reduction, and the conversions to
+//! `f64` and back.
 //!
 //! The error bound is measured, not assumed: the test below checks every
 //! 97th `f32` of `[−π/4, π/4]`, of both signs, against `f64`, and fails
