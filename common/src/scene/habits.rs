@@ -23,6 +23,15 @@ pub(super) fn habit(message: &str, source: &str, at: usize) -> Option<String> {
     let token = token_at(source, at);
     let previous = before.trim_end_matches([' ', '\t']).chars().last();
     let not_a_value = |text: &str| format!("{} is not a TOML value: {VALUES}", quoted(text));
+    // The whole line, whatever part of it the crate pointed at.
+    let line = before[before.rfind('\n').map_or(0, |i| i + 1)..].to_string()
+        + here.lines().next().unwrap_or("");
+    if let Some(name) = header_in_other_brackets(line.trim()) {
+        return Some(format!(
+            "a table's header is written in square brackets: {}",
+            quoted(&format!("[{name}]"))
+        ));
+    }
     Some(if message.starts_with("string values must be quoted") {
         if line_rest.is_empty() || line_rest.starts_with('#') {
             "the value is missing: write one after `=`".to_string()
@@ -101,6 +110,18 @@ pub(super) fn habit(message: &str, source: &str, at: usize) -> Option<String> {
     })
 }
 
+/// The name inside `{materials.m}`, `(materials.m)` or `<materials.m>`: a
+/// line that is a table's header but for its brackets (braces are a TOML
+/// inline table, and only after `key =`).
+fn header_in_other_brackets(line: &str) -> Option<&str> {
+    let name = [('{', '}'), ('(', ')'), ('<', '>')]
+        .into_iter()
+        .find_map(|(open, close)| line.strip_prefix(open)?.strip_suffix(close))?
+        .trim();
+    let is_name = |c: char| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.' | ' ');
+    (!name.is_empty() && name.chars().all(is_name)).then_some(name)
+}
+
 /// The value-like word of `source` around byte `at`: from the last space,
 /// `=`, `[`, `,` or `{` before it to the first space, `,`, `]`, `}` or `#`
 /// after it.
@@ -170,6 +191,22 @@ mod tests {
         assert_eq!(token_at("a = é", 5), "");
         assert_eq!(token_at("a = 1", 99), "1");
         assert!(habit("invalid float", "a = é", 5).is_some());
+        let header = "a table's header is written in square brackets: `[materials.m]`";
+        for (message, line) in [
+            ("invalid key-value pair, expected key", "{materials.m}"),
+            ("key with no value, expected `=`", "<materials.m>"),
+            ("key with no value, expected `=`", "( materials.m )"),
+        ] {
+            let source = format!("x = 1\n{line}\nalbedo = 0.5\n");
+            assert_eq!(
+                habit(message, &source, 6).as_deref(),
+                Some(header),
+                "{line}"
+            );
+        }
+        // An inline table's braces on a line of their own are not a header.
+        assert_eq!(header_in_other_brackets("{ a = 1 }"), None);
+        assert_eq!(header_in_other_brackets("{}"), None);
         // Any other message is left to the caller.
         assert_eq!(habit("duplicate key", "a = 1\na = 2\n", 6), None);
     }

@@ -332,6 +332,15 @@ const ROWS: &[Row] = &[
         ..DEFAULT
     },
     Row {
+        name: "table_header_in_braces",
+        scene: Some(concat!("{materials.m}\nalbedo = 0.5\n", camera!())),
+        stderr: &[
+            "SCENE:1:1: ",
+            "a table's header is written in square brackets: `[materials.m]`",
+        ],
+        ..DEFAULT
+    },
+    Row {
         name: "boolean_written_with_a_capital",
         scene: Some(concat!("[materials.m]\nfresnel = True\n", camera!())),
         stderr: &[
