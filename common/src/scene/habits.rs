@@ -23,9 +23,10 @@ pub(super) fn habit(message: &str, source: &str, at: usize) -> Option<String> {
     let token = token_at(source, at);
     let previous = before.trim_end_matches([' ', '\t']).chars().last();
     let not_a_value = |text: &str| format!("{} is not a TOML value: {VALUES}", quoted(text));
-    // The whole line, whatever part of it the crate pointed at.
-    let line = before[before.rfind('\n').map_or(0, |i| i + 1)..].to_string()
-        + here.lines().next().unwrap_or("");
+    // The line up to the place the crate pointed at, and the whole line.
+    let line_head = &before[before.rfind('\n').map_or(0, |i| i + 1)..];
+    let line_end = at + here.lines().next().map_or(0, str::len);
+    let line = source.get(at - line_head.len()..line_end).unwrap_or("");
     if let Some(name) = header_in_other_brackets(line.trim()) {
         return Some(format!(
             "a table's header is written in square brackets: {}",
@@ -87,7 +88,6 @@ pub(super) fn habit(message: &str, source: &str, at: usize) -> Option<String> {
         let decimal_comma = previous.is_some_and(|c| c.is_ascii_digit())
             && here.starts_with(',')
             && here[1..].starts_with(|c: char| c.is_ascii_digit());
-        let line_head = &before[before.rfind('\n').map_or(0, |i| i + 1)..];
         let value_head = line_head
             .split_once('=')
             .map_or("", |(_, value)| value.trim_start());
