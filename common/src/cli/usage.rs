@@ -75,8 +75,16 @@ fn takes_a_number(arg: &clap::Arg) -> bool {
 
 /// Prints `error` and exits with its status: help and the version as clap
 /// prints them (they echo nothing of the user's), a usage error escaped.
+/// Help asked for goes to standard output through [`crate::say!`], not
+/// clap's own printing, which ignores a failed write: `--help > /dev/full`
+/// exited 0 having printed nothing.
 pub fn exit_with(error: clap::Error) -> ! {
     match error.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion if !error.use_stderr() => {
+            let text = error.render().to_string();
+            crate::say!("{}", text.trim_end_matches('\n'));
+            std::process::exit(error.exit_code())
+        }
         ErrorKind::DisplayHelp
         | ErrorKind::DisplayVersion
         | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => error.exit(),
