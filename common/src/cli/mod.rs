@@ -22,7 +22,7 @@ mod variance;
 
 pub use summary::{Strategy, Summary};
 
-use crate::image_io::write_linear_image;
+use crate::image_io::write_linear_images;
 use crate::render::{Progress, Render, RenderSettings, SamplingDefaults};
 use crate::sampling::SamplerKind;
 use crate::scene::{Scene, SceneFeature};
@@ -314,10 +314,12 @@ where
     let elapsed = start.elapsed();
 
     let film = &result.film;
-    write_linear_image(&args.output, film.width, film.height, &film.pixels)?;
+    // The image and its variance are written together, all or none.
+    let mut images = vec![(args.output.as_path(), film.pixels.as_slice())];
     if let Some(path) = &args.variance {
-        write_linear_image(path, film.width, film.height, &film.variance)?;
+        images.push((path.as_path(), film.variance.as_slice()));
     }
+    write_linear_images(film.width, film.height, &images)?;
     // Said even with --quiet: the image holds values the scene did not.
     for warning in summary::repair_warnings(&result, &settings) {
         crate::tell!("{warning}");

@@ -19,5 +19,5 @@ pub use srgb::{
 pub use temporary::remove_temporary_files;
 pub use write::{
     ImageFormat, MAX_READ_PIXELS, check_can_write, encode_linear_image, read_linear_image,
-    write_atomically, write_linear_image,
+    write_atomically, write_linear_image, write_linear_images,
 };

@@ -90,6 +90,69 @@ pub fn check_can_write(path: &Path) -> Result<(), String> {
     fs::remove_file(&temporary).map_err(fail)
 }
 
+/// A file written in full to a temporary beside its target, not yet
+/// renamed over it: the first of the two steps of an atomic write. Dropped
+/// without [`Unfinished::finish`], it removes its temporary, so that a
+/// write abandoned for any reason leaves nothing behind.
+struct Unfinished {
+    temporary: PathBuf,
+    target: PathBuf,
+    renamed: bool,
+    // Until it is renamed or removed, a signal removes it (`temporary.rs`).
+    _listed: super::temporary::Listed,
+}
+
+impl Unfinished {
+    /// Fills a fresh temporary beside `path` through `write`, and flushes it.
+    fn write(
+        path: &Path,
+        write: impl FnOnce(&mut BufWriter<fs::File>) -> Result<(), String>,
+    ) -> Result<Self, String> {
+        let temporary = temporary_beside(path)?;
+        let unfinished = Self {
+            _listed: super::temporary::list(&temporary),
+            temporary,
+            target: path.to_path_buf(),
+            renamed: false,
+        };
+        // `create_new`: a name this process has not used, in a folder another
+        // process may share, is still refused rather than overwritten.
+        fs::File::create_new(&unfinished.temporary)
+            .map_err(|e| crate::os_errors::problem(&e))
+            .and_then(|file| {
+                let mut writer = BufWriter::new(file);
+                write(&mut writer)?;
+                writer.flush().map_err(|e| crate::os_errors::problem(&e))
+            })
+            // A full disk fails part-way: dropping `unfinished` removes the
+            // part of the image it left behind.
+            .map_err(|e| format!("cannot write {}: {e}", shortened_path(path)))?;
+        Ok(unfinished)
+    }
+
+    /// The second step: renames the temporary over the target.
+    fn finish(mut self) -> Result<(), String> {
+        fs::rename(&self.temporary, &self.target).map_err(|e| {
+            format!(
+                "cannot rename {} to {}: {}",
+                shortened_path(&self.temporary),
+                shortened_path(&self.target),
+                crate::os_errors::problem(&e)
+            )
+        })?;
+        self.renamed = true;
+        Ok(())
+    }
+}
+
+impl Drop for Unfinished {
+    fn drop(&mut self) {
+        if !self.renamed {
+            let _ = fs::remove_file(&self.temporary);
+        }
+    }
+}
+
 /// Writes `path` through `write`, which fills a temporary file in the same
 /// folder that is then renamed over `path`, so `path` holds either its old
 /// contents or all of the new ones.
@@ -97,32 +160,7 @@ fn write_atomically_with(
     path: &Path,
     write: impl FnOnce(&mut BufWriter<fs::File>) -> Result<(), String>,
 ) -> Result<(), String> {
-    let temporary = temporary_beside(path)?;
-    // Until it is renamed or removed, a signal removes it (`temporary.rs`).
-    let _listed = super::temporary::list(&temporary);
-    // `create_new`: a name this process has not used, in a folder another
-    // process may share, is still refused rather than overwritten.
-    let written = fs::File::create_new(&temporary)
-        .map_err(|e| crate::os_errors::problem(&e))
-        .and_then(|file| {
-            let mut writer = BufWriter::new(file);
-            write(&mut writer)?;
-            writer.flush().map_err(|e| crate::os_errors::problem(&e))
-        });
-    if let Err(e) = written {
-        // A full disk fails part-way, leaving part of the image behind.
-        let _ = fs::remove_file(&temporary);
-        return Err(format!("cannot write {}: {e}", shortened_path(path)));
-    }
-    fs::rename(&temporary, path).map_err(|e| {
-        let _ = fs::remove_file(&temporary);
-        format!(
-            "cannot rename {} to {}: {}",
-            shortened_path(&temporary),
-            shortened_path(path),
-            crate::os_errors::problem(&e)
-        )
-    })
+    Unfinished::write(path, write)?.finish()
 }
 
 /// Writes `bytes` to `path` through a temporary file in the same folder and
@@ -208,10 +246,35 @@ pub fn write_linear_image(
     height: u32,
     pixels: &[Vec3A],
 ) -> Result<(), String> {
-    let format = ImageFormat::from_path(path)?;
-    write_atomically_with(path, |writer| {
-        encode_into(writer, width, height, pixels, format)
-    })
+    write_linear_images(width, height, &[(path, pixels)])
+}
+
+/// Writes several linear RGB images of one size (a render and its
+/// variance), each as [`write_linear_image`] does, and all or none of them:
+/// every image is written in full to its temporary file before any is
+/// renamed over its target. So an image whose write fails (a full disk, a
+/// folder removed during the render) leaves none of the others behind, as
+/// the one image `-o` named stayed beside a `--variance` that failed. Only a
+/// rename can still fail after another succeeded, which within one folder
+/// happens only if the target became a folder meanwhile.
+pub fn write_linear_images(
+    width: u32,
+    height: u32,
+    images: &[(&Path, &[Vec3A])],
+) -> Result<(), String> {
+    let formats = images
+        .iter()
+        .map(|(path, _)| ImageFormat::from_path(path))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut written = Vec::with_capacity(images.len());
+    for (&(path, pixels), format) in images.iter().zip(formats) {
+        // On an error the images written so far are dropped, which
+        // removes their temporaries.
+        written.push(Unfinished::write(path, |writer| {
+            encode_into(writer, width, height, pixels, format)
+        })?);
+    }
+    written.into_iter().try_for_each(Unfinished::finish)
 }
 
 /// The most pixels [`read_linear_image`] accepts: the largest image a
@@ -377,6 +440,43 @@ mod tests {
                 "attempt {attempt}: the bytes differ"
             );
         }
+    }
+
+    #[test]
+    fn images_written_together_are_all_written_or_none() {
+        let dir = std::env::temp_dir().join(format!("drt-together-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&dir);
+        fs::create_dir_all(&dir).unwrap();
+        let (image, variance) = (dir.join("image.png"), dir.join("variance.exr"));
+        let pixels = [Vec3A::splat(0.5); 2];
+        let listing = || {
+            let mut names: Vec<String> = fs::read_dir(&dir)
+                .unwrap()
+                .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+                .collect();
+            names.sort();
+            names
+        };
+        // The second image fails, once as it is encoded (its pixels do not
+        // fill the size) and once as its file is made (no such folder): the
+        // first, written in full by then, is not renamed into place.
+        let missing_folder = dir.join("gone").join("variance.exr");
+        for (second, second_pixels) in [(&variance, &pixels[..1]), (&missing_folder, &pixels[..])] {
+            let error = write_linear_images(2, 1, &[(&image, &pixels), (second, second_pixels)])
+                .unwrap_err();
+            assert!(error.starts_with("cannot write "), "{error}");
+            assert!(listing().is_empty(), "left behind: {:?}", listing());
+        }
+        // An image already there keeps its old contents.
+        fs::write(&image, b"old").unwrap();
+        write_linear_images(2, 1, &[(&image, &pixels), (&variance, &pixels[..1])]).unwrap_err();
+        assert_eq!(fs::read(&image).unwrap(), b"old");
+        assert_eq!(listing(), ["image.png"]);
+        // Both succeed together.
+        write_linear_images(2, 1, &[(&image, &pixels), (&variance, &pixels)]).unwrap();
+        assert_eq!(listing(), ["image.png", "variance.exr"]);
+        assert_eq!(read_linear_image(&variance).unwrap().2, pixels);
+        fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]
