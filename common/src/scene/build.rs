@@ -291,9 +291,11 @@ fn texture(
                     "`path` holds a NUL character (\\u0000), which no file name can hold".into(),
                 );
             }
+            // Named first, `path` is what the message points at (its line
+            // and column), not the table's header.
             let texels = cache
                 .load(&scene_dir.join(path))
-                .map_err(|e| e.to_string())?;
+                .map_err(|e| format!("`path`: {e}"))?;
             Texture::Image(ImageTexture::new(texels, frequency))
         }
     })

@@ -262,7 +262,7 @@ const ROWS: &[Row] = &[
             "[textures.t]\nimage = { path = \"\\u001b[2J.png\" }\n",
             camera!()
         )),
-        stderr: &["SCENE:1:1: ", "cannot load texture DIR/\\u{1b}[2J.png"],
+        stderr: &["SCENE:2:11: ", "cannot load texture DIR/\\u{1b}[2J.png"],
         ..DEFAULT
     },
     Row {
@@ -1134,8 +1134,22 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         stderr: &[
-            "SCENE:1:1: ",
-            "[textures.t]: cannot load texture DIR/missing.png: there is no such file or folder",
+            "SCENE:2:11: ",
+            "[textures.t]: `path`: cannot load texture DIR/missing.png: there is no such file or folder",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        // Its own table, `path` below another key: the message points at
+        // `path`, as for the inline table above, not at the header.
+        name: "missing_texture_file_in_a_table_of_its_own",
+        scene: Some(concat!(
+            "[textures.t.image]\nfrequency = 2\npath = \"missing.png\"\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:3:1: ",
+            "[textures.t]: `path`: cannot load texture DIR/missing.png: there is no such file or folder",
         ],
         ..DEFAULT
     },
@@ -1147,7 +1161,7 @@ const ROWS: &[Row] = &[
         )),
         files: &[("notes.png", Content::Bytes(b"these are not pixels\n"))],
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:11: ",
             "cannot load texture",
             "notes.png: it is not a PNG image: the file holds text",
         ],
@@ -1163,7 +1177,7 @@ const ROWS: &[Row] = &[
         )),
         files: &[("light.exr", Content::Exr)],
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:11: ",
             "cannot load texture",
             "light.exr: it is not a PNG image: the file holds an OpenEXR image",
         ],
@@ -1190,7 +1204,7 @@ const ROWS: &[Row] = &[
         )),
         files: &[("cut.png", Content::TruncatedGridPng)],
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:11: ",
             "cannot load texture",
             "cut.png: the file ends early: it was cut short",
         ],
@@ -1207,7 +1221,7 @@ const ROWS: &[Row] = &[
         )),
         files: &[("bad.png", Content::DamagedGridPng)],
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:11: ",
             "cannot load texture DIR/bad.png: the file is damaged: the checksum of its IHDR \
              chunk does not match its contents",
         ],
@@ -1221,7 +1235,7 @@ const ROWS: &[Row] = &[
         )),
         files: &[("empty.png", Content::Bytes(b""))],
         stderr: &[
-            "SCENE:1:1: ",
+            "SCENE:2:11: ",
             "cannot load texture DIR/empty.png: the file is empty",
         ],
         ..DEFAULT
@@ -1248,7 +1262,7 @@ const ROWS: &[Row] = &[
             camera!()
         )),
         files: &[("huge.png", Content::HugePngHeader)],
-        stderr: &["SCENE:1:1: ", "cannot load texture", "huge.png", "limit"],
+        stderr: &["SCENE:2:11: ", "cannot load texture", "huge.png", "limit"],
         ..DEFAULT
     },
     // --- Render settings in the file.

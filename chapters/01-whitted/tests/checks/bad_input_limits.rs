@@ -291,13 +291,13 @@ fn read_and_output_rows() -> Vec<Row> {
         Row {
             name: "texture_path_is_a_device",
             scene: with("[textures.t]\nimage = { path = \"/dev/null\" }\n"),
-            stderr: &["SCENE:3:1: ", "/dev/null: it is a device, not a PNG file"],
+            stderr: &["SCENE:4:11: ", "/dev/null: it is a device, not a PNG file"],
             ..DEFAULT
         },
         Row {
             name: "texture_path_is_a_folder",
             scene: with("[textures.t]\nimage = { path = \".\" }\n"),
-            stderr: &["SCENE:3:1: ", "it is a folder, not a PNG file"],
+            stderr: &["SCENE:4:11: ", "it is a folder, not a PNG file"],
             ..DEFAULT
         },
         Row {
