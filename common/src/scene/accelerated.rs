@@ -4,7 +4,9 @@
 //! spheres, rectangles and triangles. Planes are infinite and stay in a
 //! loop of their own, as do rectangle lights, which shadow rays pass
 //! through. A scene with fewer than [`BVH_THRESHOLD`] bounded shapes builds
-//! no hierarchy and keeps chapter 1's loops unchanged.
+//! no hierarchy and keeps chapter 1's loops unchanged. The same choice
+//! ([`Scene::set_acceleration`]) gives a scene of spheres and planes alone
+//! the loops over those two kinds only.
 //!
 //! With a hierarchy, the shapes are tested in another order than the loops
 //! test them, so a tie (two shapes hit at the very same `t`) is settled
@@ -56,8 +58,10 @@ impl SceneBvh {
 
 impl Scene {
     /// Chooses how rays find shapes, building or dropping the hierarchy.
-    /// Call it again after changing the shape lists, which the hierarchy
-    /// does not watch.
+    /// Call it again after changing the shape lists, which neither the
+    /// hierarchy nor the choice watches (debug builds check the choice at
+    /// every ray). A scene of spheres and planes alone, and no hierarchy,
+    /// takes loops over those two kinds only.
     pub fn set_acceleration(&mut self, acceleration: Acceleration) {
         let bounded = self.spheres.len() + self.rectangles.len() + self.triangles.len();
         let wanted = match acceleration {
@@ -77,6 +81,22 @@ impl Scene {
                 rectangles: self.rectangles.len() as u32,
             }
         });
+        self.only_spheres_and_planes = !wanted && self.holds_only_spheres_and_planes();
+    }
+
+    /// True if the scene holds no shapes but spheres and planes, and no
+    /// light a ray can hit.
+    fn holds_only_spheres_and_planes(&self) -> bool {
+        self.rectangles.is_empty()
+            && self.triangles.is_empty()
+            && self.moving.is_empty()
+            && self.rectangle_lights.is_empty()
+    }
+
+    /// False if the rays would skip shapes the scene now holds: lists
+    /// changed since [`Scene::set_acceleration`] looked at them.
+    pub(super) fn kinds_are_up_to_date(&self) -> bool {
+        !self.only_spheres_and_planes || self.holds_only_spheres_and_planes()
     }
 
     /// The hierarchy the scene's rays walk, if it has one.

@@ -590,7 +590,9 @@ pub fn build(
         rectangle_lights,
         emitter_material,
         texture_files: cache.files(),
+        // Both chosen from the shape lists by `set_acceleration` below.
         bvh: None,
+        only_spheres_and_planes: false,
     };
     scene.set_acceleration(super::Acceleration::Auto);
     Ok(scene)

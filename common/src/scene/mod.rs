@@ -19,6 +19,8 @@ mod locate;
 mod messages;
 pub mod motion;
 #[cfg(test)]
+mod short_path_tests;
+#[cfg(test)]
 mod tests;
 mod values;
 
@@ -130,6 +132,26 @@ pub struct Scene {
     /// The hierarchy over the bounded shapes, for scenes with many
     /// ([`Scene::set_acceleration`]).
     bvh: Option<accelerated::SceneBvh>,
+    /// True if the scene holds spheres and planes alone, no other kind of
+    /// shape and no light to hit, and no hierarchy: chapter 1's scenes
+    /// ([`Scene::set_acceleration`]). Their rays take loops over those two
+    /// kinds only. The loops over the other kinds would cost little while
+    /// empty, but their code, and the calls it makes, would be compiled
+    /// into every ray's path; leaving it out lets the Whitted recursion
+    /// run on the code for the two kinds its scenes use.
+    only_spheres_and_planes: bool,
+}
+
+/// What a debug build says when a scene's lists changed after
+/// [`Scene::set_acceleration`] looked at them.
+const KINDS_OUT_OF_DATE: &str = "the scene's shape lists changed since Scene::set_acceleration \
+                                 looked at them: call it again after changing them";
+
+/// The closest so far in a scene of spheres and planes alone.
+#[derive(Clone, Copy)]
+enum SphereOrPlane {
+    Sphere(usize),
+    Plane(usize),
 }
 
 /// Which primitive is closest so far; the surface is computed only for the
@@ -145,12 +167,12 @@ enum Closest {
     Light(usize),
 }
 
-fn nearest<S: Shape>(
+fn nearest<S: Shape, Tag>(
     primitives: &[Primitive<S>],
     ray: &Ray,
-    best: &mut Option<(RayHit, Closest)>,
+    best: &mut Option<(RayHit, Tag)>,
     t_max: &mut f32,
-    tag: fn(usize) -> Closest,
+    tag: fn(usize) -> Tag,
 ) {
     for (index, primitive) in primitives.iter().enumerate() {
         if let Some(hit) = primitive.shape.intersect(ray, *t_max) {
@@ -267,6 +289,16 @@ impl Scene {
     // ANCHOR: scene_intersect
     /// The closest surface along `ray`, if any.
     pub fn intersect(&self, ray: &Ray) -> Option<SurfaceHit> {
+        debug_assert!(self.kinds_are_up_to_date(), "{KINDS_OUT_OF_DATE}");
+        if self.only_spheres_and_planes {
+            return self.nearest_sphere_or_plane(ray);
+        }
+        self.nearest_of_any_kind(ray)
+    }
+
+    /// [`Scene::intersect`] in a scene that holds more than spheres and
+    /// planes, or a hierarchy.
+    fn nearest_of_any_kind(&self, ray: &Ray) -> Option<SurfaceHit> {
         let mut best = None;
         let mut t_max = f32::INFINITY;
         if let Some(bvh) = &self.bvh {
@@ -338,6 +370,33 @@ impl Scene {
         .into()
     }
 
+    /// [`Scene::intersect`] in a scene of spheres and planes alone: the same
+    /// loops over them, in the same order, and nothing else, down to the
+    /// tag of the closest, which can name only those two kinds.
+    fn nearest_sphere_or_plane(&self, ray: &Ray) -> Option<SurfaceHit> {
+        let mut best = None;
+        let mut t_max = f32::INFINITY;
+        nearest(
+            &self.spheres,
+            ray,
+            &mut best,
+            &mut t_max,
+            SphereOrPlane::Sphere,
+        );
+        nearest(
+            &self.planes,
+            ray,
+            &mut best,
+            &mut t_max,
+            SphereOrPlane::Plane,
+        );
+        let (hit, closest) = best?;
+        Some(match closest {
+            SphereOrPlane::Sphere(i) => self.surface_hit(&self.spheres[i], ray, hit),
+            SphereOrPlane::Plane(i) => self.surface_hit(&self.planes[i], ray, hit),
+        })
+    }
+
     fn surface_hit<S: Shape>(
         &self,
         primitive: &Primitive<S>,
@@ -367,6 +426,16 @@ impl Scene {
     /// a light must not be flush with an occluding surface, or its shadow
     /// rays may end on that surface.)
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        debug_assert!(self.kinds_are_up_to_date(), "{KINDS_OUT_OF_DATE}");
+        if self.only_spheres_and_planes {
+            return any_hit(&self.spheres, ray, t_max) || any_hit(&self.planes, ray, t_max);
+        }
+        self.occluded_by_any_kind(ray, t_max)
+    }
+
+    /// [`Scene::occluded`] in a scene that holds more than spheres and
+    /// planes, or a hierarchy.
+    fn occluded_by_any_kind(&self, ray: &Ray, t_max: f32) -> bool {
         if let Some(bvh) = &self.bvh {
             return self.occluded_accelerated(bvh, ray, t_max);
         }
