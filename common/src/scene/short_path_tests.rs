@@ -12,8 +12,8 @@ use crate::shapes::{Plane, Rectangle};
 
 /// A scene of spheres and planes alone takes the short path of
 /// `Scene::intersect` and `Scene::occluded`; it must find what the loops
-/// over every kind find, bit for bit, on rays that hit and miss, through
-/// shapes at every distance.
+/// over every kind find, bit for bit, on rays that hit and miss 60 spheres
+/// and a plane, for shadow rays of four lengths.
 #[test]
 fn spheres_and_planes_alone_find_what_the_loops_over_every_kind_find() {
     let mut short = random_spheres(60, 11, Acceleration::Linear);
