@@ -86,7 +86,22 @@ pub fn check_can_write(path: &Path) -> Result<(), String> {
     }
     let temporary = temporary_beside(path)?;
     let _listed = super::temporary::list(&temporary);
-    fs::File::create_new(&temporary).map_err(fail)?;
+    fs::File::create_new(&temporary).map_err(|e| {
+        // A folder that exists but makes no new files, as /proc and /sys
+        // do, answers "not found", which would read as if `path` or its
+        // folder were missing.
+        let folder = temporary.parent().filter(|f| !f.as_os_str().is_empty());
+        let folder = folder.unwrap_or(Path::new("."));
+        if e.kind() == std::io::ErrorKind::NotFound && folder.is_dir() {
+            format!(
+                "cannot write {}: the folder {} does not let new files be made in it",
+                shortened_path(path),
+                shortened_path(folder)
+            )
+        } else {
+            fail(e)
+        }
+    })?;
     fs::remove_file(&temporary).map_err(fail)
 }
 

@@ -362,6 +362,16 @@ fn read_and_output_rows() -> Vec<Row> {
             ..DEFAULT
         },
         Row {
+            // procfs answers "not found" to a new file in a folder that is
+            // there; the message said "there is no such file or folder".
+            name: "output_in_a_folder_that_makes_no_files",
+            args: &["SCENE", "-o", "/proc/version"],
+            stderr: &[
+                "cannot write /proc/version: the folder /proc does not let new files be made in it",
+            ],
+            ..DEFAULT
+        },
+        Row {
             name: "variance_in_a_missing_folder",
             args: &["SCENE", "-o", "DIR/a.png", "--variance", "DIR/no/v.exr"],
             stderr: &["cannot write DIR/no/v.exr: the folder DIR/no does not exist"],
