@@ -268,10 +268,11 @@ pub fn write_linear_image(
 /// variance), each as [`write_linear_image`] does, and all or none of them:
 /// every image is written in full to its temporary file before any is
 /// renamed over its target. So an image whose write fails (a full disk, a
-/// folder removed during the render) leaves none of the others behind, as
-/// the one image `-o` named stayed beside a `--variance` that failed. Only a
-/// rename can still fail after another succeeded, which within one folder
-/// happens only if the target became a folder meanwhile.
+/// folder removed during the render) leaves none of the others behind: a
+/// `--variance` that cannot be written leaves no `-o` image either. Only a
+/// rename can still fail after another succeeded. Each renames within its
+/// own target's folder, which fails only if that folder or target changed
+/// since its temporary was written (the target became a folder, say).
 pub fn write_linear_images(
     width: u32,
     height: u32,
