@@ -19,10 +19,11 @@
 //! (0, m, 2)-nets). Any spp from 1 to 65536 works; powers of two are best,
 //! since only they complete the net.
 //!
-//! Since only those two dimensions are ever used, their points are computed
-//! in closed form rather than from the crate's table of direction numbers
-//! (see [`first_two_sobol_dimensions`]); the scrambles are the crate's own,
-//! and a test checks every point against `sobol_burley::sample_4d`.
+//! Since only those two dimensions are ever used, their points come from a
+//! closed form, looked up per byte of the index, rather than from the
+//! crate's table of direction numbers (see [`first_two_sobol_dimensions`]);
+//! the scrambles are the crate's own, and a test checks every point
+//! against `sobol_burley::sample_4d`.
 
 use crate::math::Vec2;
 use sobol_burley::parts::{hash, owen_scramble_rev, u32_to_f32_norm};
@@ -107,10 +108,8 @@ fn scrambled(sobol_reversed: u32, scramble: u32) -> f32 {
 /// triangle mod 2: digit `j` is the XOR of the index bits `k` with
 /// `binomial(k, j)` odd, which by Lucas's theorem are the `k` whose binary
 /// form contains `j`'s. Such a sum over supersets takes one step per bit
-/// of `j` (4 for 16 bits), each XOR-ing in the bits `2^b` places above,
-/// instead of one table look-up per set bit of the index.
-#[inline]
-fn first_two_sobol_dimensions(index_reversed: u32) -> [u32; 2] {
+/// of `j` (4 for 16 bits), each XOR-ing in the bits `2^b` places above.
+const fn first_two_sobol_dimensions_computed(index_reversed: u32) -> [u32; 2] {
     // Bit k is the index's bit k: the crate uses the top 16 bits only.
     let first = (index_reversed & 0xffff_0000).reverse_bits();
     let mut second = first;
@@ -120,6 +119,40 @@ fn first_two_sobol_dimensions(index_reversed: u32) -> [u32; 2] {
     second ^= (second >> 8) & 0x00ff_00ff;
     [first, second]
 }
+
+/// [`first_two_sobol_dimensions_computed`], looked up: the same two
+/// coordinates in two table reads and an XOR, 9 instructions in the
+/// compiled code where computing them took 30 (x86-64 has no instruction
+/// to mirror bits).
+/// Both coordinates are linear in the index's bits (a matrix times them),
+/// so those of an index are the XOR of those of its two bytes alone.
+#[inline]
+fn first_two_sobol_dimensions(index_reversed: u32) -> [u32; 2] {
+    let [high_byte, low_byte] = &SOBOL_BY_BYTE;
+    let both = high_byte[(index_reversed >> 24) as usize]
+        ^ low_byte[(index_reversed >> 16 & 0xff) as usize];
+    [both as u32, (both >> 32) as u32]
+}
+
+/// Both coordinates of every value of each of the (mirrored) index's two
+/// bytes, dimension 0 in the low half of each entry and dimension 1 in
+/// the high half: `[byte 24..32, byte 16..24]`. Computed once, by the
+/// compiler; 4 KiB, which stays in the processor's fastest cache.
+static SOBOL_BY_BYTE: [[u64; 256]; 2] = {
+    let mut table = [[0; 256]; 2];
+    let mut value = 0;
+    while value < 256 {
+        let mut byte = 0;
+        while byte < 2 {
+            let shift = 24 - 8 * byte as u32;
+            let [first, second] = first_two_sobol_dimensions_computed((value as u32) << shift);
+            table[byte][value] = first as u64 | (second as u64) << 32;
+            byte += 1;
+        }
+        value += 1;
+    }
+    table
+};
 // ANCHOR_END: first_two_sobol_dimensions
 
 #[cfg(test)]
@@ -153,6 +186,18 @@ mod tests {
                     single.to_bits()
                 );
             }
+        }
+    }
+
+    #[test]
+    fn the_table_gives_what_the_closed_form_computes() {
+        for index in 0..1u32 << 16 {
+            let reversed = index.reverse_bits();
+            assert_eq!(
+                first_two_sobol_dimensions(reversed),
+                first_two_sobol_dimensions_computed(reversed),
+                "index {index}"
+            );
         }
     }
 
