@@ -192,44 +192,70 @@ pub fn three_vertices<'de, D: Deserializer<'de>>(deserializer: D) -> Result<[Vec
     exactly_three(deserializer, "an array of three vertices [x, y, z]")
 }
 
-/// Reads an array of exactly three elements. serde's own `[T; 3]` stops
-/// after the third element and the toml crate ignores the rest, so
-/// `[1, 2, 3, 4]` would pass silently; here it is an error that counts
-/// them.
+/// Reads an array of exactly three elements (see [`exactly`]).
 fn exactly_three<'de, D, T>(deserializer: D, expected: &'static str) -> Result<[T; 3], D::Error>
 where
     D: Deserializer<'de>,
     T: Deserialize<'de>,
 {
-    struct ThreeVisitor<T> {
-        expected: &'static str,
-        element: PhantomData<T>,
-    }
-    impl<'de, T: Deserialize<'de>> Visitor<'de> for ThreeVisitor<T> {
-        type Value = [T; 3];
-        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-            f.write_str(self.expected)
-        }
-        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<[T; 3], A::Error> {
-            let mut next = |index| {
-                seq.next_element()?
-                    .ok_or_else(|| de::Error::invalid_length(index, &self))
-            };
-            let elements = [next(0)?, next(1)?, next(2)?];
-            let mut length = 3;
-            while seq.next_element::<de::IgnoredAny>()?.is_some() {
-                length += 1;
-            }
-            if length > 3 {
-                return Err(de::Error::invalid_length(length, &self));
-            }
-            Ok(elements)
+    deserializer.deserialize_seq(ArrayOf::<T, 3>::new(expected))
+}
+
+/// A visitor of an array of exactly `N` elements of `T`, which says
+/// `expected` of anything else.
+struct ArrayOf<T, const N: usize> {
+    expected: &'static str,
+    element: PhantomData<T>,
+}
+
+impl<T, const N: usize> ArrayOf<T, N> {
+    fn new(expected: &'static str) -> Self {
+        Self {
+            expected,
+            element: PhantomData,
         }
     }
-    deserializer.deserialize_seq(ThreeVisitor {
-        expected,
-        element: PhantomData,
-    })
+}
+
+impl<'de, T: Deserialize<'de>, const N: usize> Visitor<'de> for ArrayOf<T, N> {
+    type Value = [T; N];
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str(self.expected)
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<[T; N], A::Error> {
+        exactly(seq, &self)
+    }
+}
+
+/// The `N` elements of an array, or an error that gives its length. serde's
+/// own `[T; N]` stops after the `N`th element and the toml crate ignores
+/// the rest, so `[1, 2, 3, 4]` would pass as three numbers; and stopping
+/// at the first one too many would call an array of any longer length
+/// one of `N + 1`. So the rest is counted (each element skipped as
+/// it is read, so a long array costs no memory).
+fn exactly<'de, T, A, const N: usize>(
+    mut seq: A,
+    expected: &dyn de::Expected,
+) -> Result<[T; N], A::Error>
+where
+    T: Deserialize<'de>,
+    A: SeqAccess<'de>,
+{
+    let mut elements = Vec::with_capacity(N);
+    while elements.len() < N {
+        match seq.next_element()? {
+            Some(element) => elements.push(element),
+            None => return Err(de::Error::invalid_length(elements.len(), expected)),
+        }
+    }
+    let mut length = N;
+    while seq.next_element::<de::IgnoredAny>()?.is_some() {
+        length += 1;
+    }
+    match elements.try_into() {
+        Ok(array) if length == N => Ok(array),
+        _ => Err(de::Error::invalid_length(length, expected)),
+    }
 }
 
 impl From<[f32; 3]> for Vector {
@@ -251,12 +277,9 @@ pub struct Interval(pub [f32; 2]);
 
 impl<'de> Deserialize<'de> for Interval {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        const EXPECTED: &str = "an array [open, close] of two numbers";
-        let values = Vec::<Real>::deserialize(deserializer)?;
-        match values[..] {
-            [Real(start), Real(end)] => Ok(Self([start, end])),
-            _ => Err(de::Error::invalid_length(values.len(), &EXPECTED)),
-        }
+        let expected = ArrayOf::<Real, 2>::new("an array [open, close] of two numbers");
+        let [Real(open), Real(close)] = deserializer.deserialize_seq(expected)?;
+        Ok(Self([open, close]))
     }
 }
 
@@ -281,18 +304,9 @@ impl<'de> Deserialize<'de> for Color {
             fn visit_u64<E: de::Error>(self, v: u64) -> Result<Color, E> {
                 Ok(Color([v as f32; 3]))
             }
-            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Color, A::Error> {
-                let mut rgb = [0.0; 3];
-                for (i, channel) in rgb.iter_mut().enumerate() {
-                    let Real(value) = seq
-                        .next_element()?
-                        .ok_or_else(|| de::Error::invalid_length(i, &self))?;
-                    *channel = value;
-                }
-                if seq.next_element::<de::IgnoredAny>()?.is_some() {
-                    return Err(de::Error::invalid_length(4, &self));
-                }
-                Ok(Color(rgb))
+            fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<Color, A::Error> {
+                let rgb: [Real; 3] = exactly(seq, &self)?;
+                Ok(Color(rgb.map(|Real(value)| value)))
             }
         }
         deserializer.deserialize_any(ColorVisitor)

@@ -547,6 +547,32 @@ const ROWS: &[Row] = &[
         ..DEFAULT
     },
     Row {
+        // An array one too long and one far too long give their own
+        // lengths, not "4" for both.
+        name: "colour_of_five_numbers",
+        scene: Some(concat!(
+            "[materials.m]\nalbedo = [0.5, 0.5, 0.5, 0.5, 0.5]\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:2:10: ",
+            "invalid length 5, expected a number or an array [r, g, b] of three numbers",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "vector_of_five_numbers",
+        scene: Some(concat!(
+            "[[point_lights]]\nposition = [0, 1, 2, 3, 4]\nintensity = 1\n",
+            camera!()
+        )),
+        stderr: &[
+            "SCENE:2:12: ",
+            "invalid length 5, expected an array [x, y, z] of three numbers",
+        ],
+        ..DEFAULT
+    },
+    Row {
         name: "vector_of_four_numbers",
         scene: Some(concat!(
             "[[point_lights]]\nposition = [0, 1, 2, 3]\nintensity = 1\n",
@@ -964,6 +990,25 @@ const ROWS: &[Row] = &[
         stderr: &[
             "SCENE:6:",
             "invalid length 3, expected an array [open, close] of two numbers",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        name: "shutter_of_four_instants",
+        scene: Some(concat!(camera!(), "shutter = [0, 0.5, 1, 2]\n")),
+        stderr: &[
+            "SCENE:6:",
+            "invalid length 4, expected an array [open, close] of two numbers",
+        ],
+        ..DEFAULT
+    },
+    Row {
+        // Not an array at all: the message still says what one holds.
+        name: "shutter_of_one_number",
+        scene: Some(concat!(camera!(), "shutter = 0.5\n")),
+        stderr: &[
+            "SCENE:6:",
+            "invalid type: number `0.5`, expected an array [open, close] of two numbers",
         ],
         ..DEFAULT
     },
