@@ -124,6 +124,7 @@ const fn first_two_sobol_dimensions_computed(index_reversed: u32) -> [u32; 2] {
 /// coordinates in two table reads and an XOR, 9 instructions in the
 /// compiled code where computing them took 30 (x86-64 has no instruction
 /// to mirror bits).
+///
 /// Both coordinates are linear in the index's bits (a matrix times them),
 /// so those of an index are the XOR of those of its two bytes alone.
 #[inline]
@@ -134,10 +135,12 @@ fn first_two_sobol_dimensions(index_reversed: u32) -> [u32; 2] {
     [both as u32, (both >> 32) as u32]
 }
 
-/// Both coordinates of every value of each of the (mirrored) index's two
-/// bytes, dimension 0 in the low half of each entry and dimension 1 in
-/// the high half: `[byte 24..32, byte 16..24]`. Computed once, by the
-/// compiler; 4 KiB, which stays in the processor's fastest cache.
+/// Both coordinates of every value of each of the mirrored index's two
+/// bytes taken alone (`[0]` for its bits 24 to 31, `[1]` for bits 16 to
+/// 23), dimension 0 in the low half of each entry and dimension 1 in the
+/// high half. Computed once, by the compiler: 4 KiB, small beside a
+/// core's first-level data cache (32 KiB on the machine the course is
+/// measured on).
 static SOBOL_BY_BYTE: [[u64; 256]; 2] = {
     let mut table = [[0; 256]; 2];
     let mut value = 0;
