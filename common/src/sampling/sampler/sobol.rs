@@ -121,9 +121,9 @@ const fn first_two_sobol_dimensions_computed(index_reversed: u32) -> [u32; 2] {
 }
 
 /// [`first_two_sobol_dimensions_computed`], looked up: the same two
-/// coordinates in two table reads and an XOR, 9 instructions in the
-/// compiled code where computing them took 30 (x86-64 has no instruction
-/// to mirror bits).
+/// coordinates in two table reads and an XOR, where computing them takes
+/// a byte swap and three rounds of shifts and masks to mirror the index
+/// (x86-64 has no instruction for it), then the four steps of the sum.
 ///
 /// Both coordinates are linear in the index's bits (a matrix times them),
 /// so those of an index are the XOR of those of its two bytes alone.
