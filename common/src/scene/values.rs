@@ -182,27 +182,20 @@ pub struct Vector(pub [f32; 3]);
 
 impl<'de> Deserialize<'de> for Vector {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        exactly_three::<D, Real>(deserializer, "an array [x, y, z] of three numbers")
-            .map(|xyz| Self(xyz.map(|Real(value)| value)))
+        let expected = ArrayOf::<Real, 3>::new("an array [x, y, z] of three numbers");
+        let xyz = deserializer.deserialize_seq(expected)?;
+        Ok(Self(xyz.map(|Real(value)| value)))
     }
 }
 
 /// Reads `vertices = [a, b, c]`.
 pub fn three_vertices<'de, D: Deserializer<'de>>(deserializer: D) -> Result<[Vector; 3], D::Error> {
-    exactly_three(deserializer, "an array of three vertices [x, y, z]")
+    deserializer.deserialize_seq(ArrayOf::new("an array of three vertices [x, y, z]"))
 }
 
-/// Reads an array of exactly three elements (see [`exactly`]).
-fn exactly_three<'de, D, T>(deserializer: D, expected: &'static str) -> Result<[T; 3], D::Error>
-where
-    D: Deserializer<'de>,
-    T: Deserialize<'de>,
-{
-    deserializer.deserialize_seq(ArrayOf::<T, 3>::new(expected))
-}
-
-/// A visitor of an array of exactly `N` elements of `T`, which says
-/// `expected` of anything else.
+/// A visitor of an array of exactly `N` elements of `T` (see [`exactly`]),
+/// which says `expected` of anything else: every fixed-length array of
+/// the scene format is read through it.
 struct ArrayOf<T, const N: usize> {
     expected: &'static str,
     element: PhantomData<T>,
