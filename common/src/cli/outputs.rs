@@ -7,7 +7,7 @@
 //! file, and so is a hard link (same device and inode), and a path that does
 //! not exist yet is resolved through its folder.
 
-use crate::image_io::{ImageFormat, check_can_write};
+use crate::image_io::{ImageFormat, check_can_write, folder_of};
 use crate::printable::shortened_path;
 use std::path::{Path, PathBuf};
 
@@ -17,11 +17,7 @@ fn resolved(path: &Path) -> Option<PathBuf> {
     if let Ok(existing) = path.canonicalize() {
         return Some(existing);
     }
-    let folder = match path.parent() {
-        Some(folder) if !folder.as_os_str().is_empty() => folder,
-        _ => Path::new("."),
-    };
-    Some(folder.canonicalize().ok()?.join(path.file_name()?))
+    Some(folder_of(path).canonicalize().ok()?.join(path.file_name()?))
 }
 
 /// True if `a` and `b` name the same file, existing or not.
@@ -54,10 +50,7 @@ fn check_writable(flag: &str, output: &Path) -> Result<(), String> {
             ))
         ));
     }
-    let folder = match output.parent() {
-        Some(folder) if !folder.as_os_str().is_empty() => folder,
-        _ => Path::new("."),
-    };
+    let folder = folder_of(output);
     if !folder.exists() {
         return Err(format!(
             "cannot write {}: the folder {} does not exist",

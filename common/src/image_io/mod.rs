@@ -18,6 +18,6 @@ pub use srgb::{
 };
 pub use temporary::remove_temporary_files;
 pub use write::{
-    ImageFormat, MAX_READ_PIXELS, check_can_write, encode_linear_image, read_linear_image,
-    write_atomically, write_linear_image, write_linear_images,
+    ImageFormat, MAX_READ_PIXELS, check_can_write, encode_linear_image, folder_of,
+    read_linear_image, write_atomically, write_linear_image, write_linear_images,
 };

@@ -66,6 +66,15 @@ fn temporary_beside(path: &Path) -> Result<PathBuf, String> {
     Ok(path.with_file_name(format!(".unfinished-{}-{number}.tmp", std::process::id())))
 }
 
+/// The folder `path` lies in: its parent, or `.` for a bare file name
+/// (whose parent is the empty path).
+pub fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
+        Some(folder) if !folder.as_os_str().is_empty() => folder,
+        _ => Path::new("."),
+    }
+}
+
 /// Checks that `path` can be written, without touching it: the file
 /// system accepts its name, and the folder lets this process create the
 /// temporary file [`write_linear_image`] would write first. So a render
@@ -90,8 +99,7 @@ pub fn check_can_write(path: &Path) -> Result<(), String> {
         // A folder that exists but makes no new files, as /proc and /sys
         // do, answers "not found", which would read as if `path` or its
         // folder were missing.
-        let folder = temporary.parent().filter(|f| !f.as_os_str().is_empty());
-        let folder = folder.unwrap_or(Path::new("."));
+        let folder = folder_of(&temporary);
         if e.kind() == std::io::ErrorKind::NotFound && folder.is_dir() {
             format!(
                 "cannot write {}: the folder {} does not let new files be made in it",
